@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(safepath VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SAFEPATH_BUILD_TESTS "Build the host test suite" ON)
+option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
+
+set(SAFEPATH_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion)
+if(SAFEPATH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# core/ and hal/: header-only, freestanding C++17 (no heap, exceptions, RTTI, OS).
+add_library(safepath_core INTERFACE)
+target_include_directories(safepath_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(safepath_core INTERFACE ${SAFEPATH_WARNINGS})
+
+# Guard: every core header compiles without exceptions or RTTI, on the host
+# too, so a stray include fails here before it fails on a target.
+add_library(safepath_core_freestanding_check STATIC tests/core/freestanding_check.cpp)
+target_link_libraries(safepath_core_freestanding_check PRIVATE safepath_core)
+target_compile_options(safepath_core_freestanding_check PRIVATE -fno-exceptions -fno-rtti)
+
+add_subdirectory(port_posix)
+
+if(SAFEPATH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

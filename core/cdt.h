@@ -1,0 +1,58 @@
+// Constrained distance transform (paper, Section V, step 1): a 4-connected
+// breadth-first search from the target over free cells. Its queue is the
+// sweep order of CDTGSIM (cells by non-decreasing distance class); cells it
+// never reaches have no feasible path to the target.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "core/grid.h"
+
+namespace safepath {
+
+template <int W, int H>
+class ConstrainedDistance {
+ public:
+  using Shape = GridShape<W, H>;
+  using Index = typename Shape::Index;
+  static constexpr Index kUnreached = Shape::kNoIndex;
+
+  // flags: padded cell flags; cells with any cell_flag::kBlocked bit are walls.
+  // Returns the number of reachable cells (0 if the target itself is blocked).
+  std::size_t compute(const std::uint8_t* flags, Index target) {
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) class_[i] = kUnreached;
+    order_count_ = 0;
+    max_class_ = 0;
+    if (flags[target] & cell_flag::kBlocked) return 0;
+    class_[target] = 0;
+    order_[order_count_++] = target;
+    // Every free cell enters the queue at most once: the loop is bounded by W*H.
+    for (std::size_t head = 0; head < order_count_; ++head) {
+      const Index cell = order_[head];
+      const Index next_class = static_cast<Index>(class_[cell] + 1);
+      for (int direction = 0; direction < kOrthogonalCount; ++direction) {
+        const Index neighbour = static_cast<Index>(cell + Shape::kOffset[direction]);
+        if ((flags[neighbour] & cell_flag::kBlocked) || class_[neighbour] != kUnreached) continue;
+        class_[neighbour] = next_class;
+        order_[order_count_++] = neighbour;
+      }
+    }
+    max_class_ = class_[order_[order_count_ - 1]];
+    return order_count_;
+  }
+
+  std::size_t reachable_count() const { return order_count_; }
+  const Index* order() const { return order_; }
+  Index class_of(Index padded_index) const { return class_[padded_index]; }
+  bool reachable(Index padded_index) const { return class_[padded_index] != kUnreached; }
+  Index max_class() const { return max_class_; }
+
+ private:
+  Index order_[Shape::kCells] = {};
+  Index class_[Shape::kPaddedCells] = {};
+  std::size_t order_count_ = 0;
+  Index max_class_ = 0;
+};
+
+}  // namespace safepath

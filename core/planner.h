@@ -1,0 +1,303 @@
+// The per-decision planning pipeline (paper, Section V, steps 1-7), with all
+// storage sized at compile time. Place instances statically (they are large)
+// and drive them with plan() once per decision.
+//
+//   map edits -> EDT + C-space growth -> CDT from the goal -> budgeted
+//   CDTGSIM sweeps -> steepest-ascent path
+//
+// On-line use (step 7): edit obstacles between decisions and call plan()
+// again. The field is kept (warm start) when the map did not change or only
+// lost obstacles: the old field is then still a sub-solution and sweeps keep
+// raising it. After any new obstacle, a new goal or new parameters the field
+// restarts from 0, because a warm start from a super-solution can create local
+// maxima (DESIGN.md, "No local maxima, and when that holds").
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/cdt.h"
+#include "core/distance_transform.h"
+#include "core/ext_float.h"
+#include "core/grid.h"
+#include "core/hnn_field.h"
+#include "core/hnn_params.h"
+#include "core/path.h"
+#include "core/status.h"
+
+namespace safepath {
+
+struct SweepBudget {
+  std::uint32_t sweeps = 2;          // sweeps per decision (the paper's setting)
+  bool until_converged = false;      // instead: sweep until the field settles
+  float tolerance = 1e-6f;           // converged when no x rose by more than this (relative)
+  std::uint32_t max_sweeps = 100000; // bound for until_converged
+};
+
+struct SweepReport {
+  std::uint32_t sweeps_run = 0;
+  float last_rise = 0.0f;  // largest relative rise of x in the last sweep
+  bool converged = false;
+};
+
+template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H,
+          int MaxSafeDistanceCells = 32>
+class Planner {
+ public:
+  using Shape = GridShape<W, H>;
+  using Index = typename Shape::Index;
+  using DistSq = typename DistanceTransform<W, H>::DistSq;
+  using Path = PathBuffer<Index, MaxPathCells>;
+  static constexpr int kWidth = W;
+  static constexpr int kHeight = H;
+  static constexpr int kMaxSafeDistanceCells = MaxSafeDistanceCells;
+
+  Planner() {
+    resize(W, H);
+    set_params(HnnParams{});
+  }
+
+  // ---- parameters -------------------------------------------------------
+  // Invalid parameters are refused (the previous ones stay) and plan()
+  // returns bad_params until valid ones are set.
+  ParamCheck set_params(const HnnParams& params) {
+    const ParamCheck check =
+        check_params(params, static_cast<double>(MaxSafeDistanceCells), static_cast<double>(Shape::kCells));
+    params_valid_ = check == ParamCheck::ok;
+    if (!params_valid_) return check;
+    const bool radius_changed = params.robot_radius_cells != params_.robot_radius_cells;
+    params_ = params;
+    field_.set_params(params_);
+    field_stale_ = true;
+    if (radius_changed) map_dirty_ = true;
+    return check;
+  }
+  const HnnParams& params() const { return params_; }
+
+  // ---- the map ----------------------------------------------------------
+  // Active map size (<= W x H); cells beyond it are walls. Clears the map.
+  bool resize(int width, int height) {
+    if (width < 1 || height < 1 || width > W || height > H) return false;
+    width_ = width;
+    height_ = height;
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+      const Cell c = Shape::cell(i);
+      flags_[i] = (Shape::is_border(i) || c.x >= width_ || c.y >= height_) ? cell_flag::kObstacle : 0;
+    }
+    map_dirty_ = true;
+    field_stale_ = true;
+    return true;
+  }
+  void clear_map() { resize(width_, height_); }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  bool contains(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_; }
+
+  // Marks a cell as obstacle or free; false when outside the map.
+  bool set_obstacle(Cell c, bool obstacle) {
+    if (!contains(c)) return false;
+    std::uint8_t& f = flags_[Shape::index(c)];
+    const bool was = (f & cell_flag::kObstacle) != 0;
+    if (was == obstacle) return true;
+    f = obstacle ? static_cast<std::uint8_t>(f | cell_flag::kObstacle)
+                 : static_cast<std::uint8_t>(f & ~cell_flag::kObstacle);
+    map_dirty_ = true;
+    if (obstacle) field_stale_ = true;  // new obstacle: the old field is a super-solution
+    return true;
+  }
+  bool obstacle(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kObstacle); }
+
+  // Makes the next decision redo everything (EDT, CDT, cold field), as if
+  // the whole map had changed; benchmarks use it to time full replans.
+  void force_full_replan() {
+    map_dirty_ = true;
+    field_stale_ = true;
+  }
+
+  // ---- the decision pipeline ---------------------------------------------
+  PlanStatus plan(Cell start, Cell goal, const SweepBudget& budget) {
+    last_report_ = SweepReport{};
+    const PlanStatus ready = prepare(start, goal);
+    if (ready != PlanStatus::ok) return ready;
+    run_sweeps(budget);
+    return extract_path(start);
+  }
+
+  // Steps 1 of the paper with the checks: map update (EDT, C-space), CDT
+  // from the goal, cold start when needed. ok when the sweeps may run.
+  PlanStatus prepare(Cell start, Cell goal) {
+    path_.clear();
+    if (!params_valid_) return PlanStatus::bad_params;
+    if (!contains(start) || !contains(goal)) return PlanStatus::out_of_bounds;
+    update_map();
+    if (blocked(start)) return PlanStatus::start_blocked;
+    if (blocked(goal)) return PlanStatus::goal_blocked;
+    update_order(goal);
+    if (!reachable(start)) return PlanStatus::no_path;
+    return PlanStatus::ok;
+  }
+
+  // EDT and C-space growth, only when the map changed since the last call.
+  void update_map() {
+    if (!map_dirty_) return;
+    edt_.compute(flags_, dist_sq_);
+    const double radius = params_.robot_radius_cells;
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+      std::uint8_t f = static_cast<std::uint8_t>(flags_[i] & cell_flag::kObstacle);
+      if (!f && static_cast<double>(dist_sq_[i]) < radius * radius) f |= cell_flag::kGrown;
+      flags_[i] = f;
+    }
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+      if (flags_[i] & cell_flag::kBlocked) continue;
+      for (int k = kOrthogonalCount; k < kNeighbourCount; ++k) {
+        const std::size_t diagonal = offset(i, k);
+        const std::size_t side_x = offset(i, k == 4 || k == 5 ? 0 : 1);
+        const std::size_t side_y = offset(i, k == 4 || k == 6 ? 2 : 3);
+        if (!((flags_[diagonal] | flags_[side_x] | flags_[side_y]) & cell_flag::kBlocked)) {
+          flags_[i] = static_cast<std::uint8_t>(flags_[i] | cell_flag::diagonal_bit(k));
+        }
+      }
+    }
+    map_dirty_ = false;
+    order_stale_ = true;
+  }
+
+  // CDT from the goal (paper step 1) when the map or the goal changed.
+  void update_order(Cell goal) {
+    const Index goal_index = Shape::index(goal);
+    if (goal_index != goal_index_) field_stale_ = true;
+    if (order_stale_ || goal_index != goal_index_) {
+      cdt_.compute(flags_, goal_index);
+      goal_index_ = goal_index;
+      order_stale_ = false;
+    }
+    if (field_stale_) {
+      field_.reset();
+      field_sweeps_ = 0;
+      field_stale_ = false;
+    }
+  }
+
+  // CDTGSIM sweeps (paper steps 2-4) within the budget.
+  SweepReport run_sweeps(const SweepBudget& budget) {
+    SweepReport report;
+    const std::uint32_t limit = budget.until_converged ? budget.max_sweeps : budget.sweeps;
+    for (std::uint32_t s = 0; s < limit; ++s) {
+      report.last_rise = field_.sweep(cdt_.order(), cdt_.reachable_count(), flags_, dist_sq_);
+      ++report.sweeps_run;
+      ++field_sweeps_;
+      if (report.last_rise <= budget.tolerance) {
+        report.converged = true;
+        if (budget.until_converged) break;
+      }
+    }
+    last_report_ = report;
+    return report;
+  }
+
+  // Steepest ascent from start (paper step 6): always to the legal neighbour
+  // with the largest weighted contribution w0 * x, which strictly exceeds
+  // the current cell's x after any complete sweep.
+  PlanStatus extract_path(Cell start) {
+    path_.clear();
+    ascent_failed_ = false;
+    if (!contains(start)) return PlanStatus::out_of_bounds;
+    Index current = Shape::index(start);
+    if (!cdt_.reachable(current)) return PlanStatus::no_path;
+    path_.push(current);
+    // Each step strictly raises x, so no cell repeats: at most W*H steps.
+    for (std::size_t step = 0; step < Shape::kCells && current != goal_index_; ++step) {
+      const Index next = best_neighbour(current);
+      if (next == Shape::kNoIndex) {
+        ascent_failed_ = true;  // a local maximum: must never happen (tests check)
+        return PlanStatus::no_path;
+      }
+      if (!path_.push(next)) return PlanStatus::path_too_long;
+      current = next;
+    }
+    return current == goal_index_ ? PlanStatus::ok : PlanStatus::no_path;
+  }
+
+  // ---- results and inspection ----------------------------------------------
+  const Path& path() const { return path_; }
+  Cell path_cell(std::size_t i) const { return Shape::cell(path_[i]); }
+  double path_length() const { return octile_length<Shape>(path_); }
+  double path_min_clearance() const { return min_clearance(path_, dist_sq_); }
+  const SweepReport& last_sweeps() const { return last_report_; }
+  std::uint32_t field_sweeps() const { return field_sweeps_; }
+  bool ascent_failed() const { return ascent_failed_; }
+  std::size_t reachable_count() const { return cdt_.reachable_count(); }
+
+  bool blocked(Cell c) const { return !contains(c) || (flags_[Shape::index(c)] & cell_flag::kBlocked); }
+  bool reachable(Cell c) const { return contains(c) && cdt_.reachable(Shape::index(c)); }
+  Index cdt_class(Cell c) const { return cdt_.class_of(Shape::index(c)); }
+  ExtFloat potential(Cell c) const { return field_.potential(Shape::index(c)); }
+  // Natural log of x; -infinity where x = 0 (obstacle or unreached).
+  double log_potential(Cell c) const {
+    const ExtFloat x = potential(c);
+    return x.is_zero() ? -HUGE_VAL : x.log2() * 0.6931471805599453;
+  }
+  double clearance(Cell c) const { return std::sqrt(static_cast<double>(dist_sq_[Shape::index(c)])); }
+  bool move_legal(Cell from, int direction) const {
+    return legal(Shape::index(from), direction);
+  }
+
+  // Reached non-target cells with no neighbour whose weighted contribution
+  // exceeds their own x (local maxima, or x = 0). Must be 0 after any sweep.
+  std::size_t count_cells_without_ascent() const {
+    std::size_t count = 0;
+    const Index* order = cdt_.order();
+    for (std::size_t q = 1; q < cdt_.reachable_count(); ++q) {
+      if (best_neighbour(order[q]) == Shape::kNoIndex) ++count;
+    }
+    return count;
+  }
+
+ private:
+  static std::size_t offset(std::size_t i, int direction) {
+    return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + Shape::kOffset[direction]);
+  }
+
+  bool legal(std::size_t i, int direction) const {
+    if (direction >= kOrthogonalCount) return (flags_[i] & cell_flag::diagonal_bit(direction)) != 0;
+    return !(flags_[i] & cell_flag::kBlocked) && !(flags_[offset(i, direction)] & cell_flag::kBlocked);
+  }
+
+  Index best_neighbour(Index current) const {
+    const ExtFloat here = field_.potential(current);
+    if (here.is_zero()) return Shape::kNoIndex;
+    Index best = Shape::kNoIndex;
+    ExtFloat best_value = here;
+    for (int k = 0; k < kNeighbourCount; ++k) {
+      if (!legal(current, k)) continue;
+      const std::size_t j = offset(current, k);
+      const ExtFloat value = field_.contribution(j, k);
+      if (ext_less(best_value, value)) {
+        best_value = value;
+        best = static_cast<Index>(j);
+      }
+    }
+    return best;
+  }
+
+  std::uint8_t flags_[Shape::kPaddedCells] = {};
+  DistSq dist_sq_[Shape::kPaddedCells] = {};
+  DistanceTransform<W, H> edt_;
+  ConstrainedDistance<W, H> cdt_;
+  HnnField<W, H, MaxSafeDistanceCells> field_;
+  Path path_;
+  HnnParams params_{};
+  SweepReport last_report_{};
+  int width_ = W;
+  int height_ = H;
+  Index goal_index_ = Shape::kNoIndex;
+  std::uint32_t field_sweeps_ = 0;
+  bool params_valid_ = false;
+  bool map_dirty_ = true;
+  bool order_stale_ = true;
+  bool field_stale_ = true;
+  bool ascent_failed_ = false;
+};
+
+}  // namespace safepath

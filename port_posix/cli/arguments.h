@@ -1,0 +1,37 @@
+// Command-line argument helpers shared by the subcommands: every parse
+// failure becomes a one-line reason, never an exception escaping main.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/grid.h"
+
+namespace safepath::posix {
+
+class Arguments {
+ public:
+  Arguments(int argc, char** argv, int first);
+
+  bool empty() const { return position_ >= args_.size(); }
+  const std::string& peek() const { return args_[position_]; }
+  std::string next() { return args_[position_++]; }
+  // The value after an option; sets error() when missing.
+  bool value_of(const std::string& option, std::string& out);
+
+  const std::string& error() const { return error_; }
+  void fail(const std::string& message) {
+    if (error_.empty()) error_ = message;
+  }
+
+ private:
+  std::vector<std::string> args_;
+  std::size_t position_ = 0;
+  std::string error_;
+};
+
+bool parse_cell(const std::string& text, Cell& out);        // "X,Y"
+bool parse_double(const std::string& text, double& out);    // finite
+bool parse_unsigned(const std::string& text, unsigned long& out);
+
+}  // namespace safepath::posix

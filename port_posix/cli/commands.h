@@ -1,0 +1,13 @@
+// The safepath subcommands (one binary, `safepath <command> ...`).
+#pragma once
+
+namespace safepath::posix {
+
+constexpr int kExitOk = 0;
+constexpr int kExitNoPath = 1;  // no path / goal not reached
+constexpr int kExitUsage = 2;   // bad usage, parameters or input file
+
+int run_plan_command(int argc, char** argv);
+int run_bench_command(int argc, char** argv);
+
+}  // namespace safepath::posix

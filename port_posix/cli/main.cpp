@@ -1,0 +1,45 @@
+// safepath: the host command-line front end of the planner firmware.
+#include <cstdio>
+#include <cstring>
+#include <exception>
+
+#include "port_posix/cli/commands.h"
+
+namespace {
+
+void print_help(std::FILE* out) {
+  std::fprintf(out,
+               "usage: safepath <command> [options]\n"
+               "\n"
+               "Safe path planning with the Hopfield-network planner (CDT-ordered Gauss-Seidel).\n"
+               "\n"
+               "commands:\n"
+               "  plan    plan a safe path on a map file (MovingAI .map or PGM)\n"
+               "  bench   benchmark full replans and sweeps against a textbook A*\n"
+               "\n"
+               "Run 'safepath <command> --help' for the options of a command.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace safepath::posix;
+  if (argc < 2) {
+    print_help(stderr);
+    return kExitUsage;
+  }
+  const char* command = argv[1];
+  try {
+    if (std::strcmp(command, "-h") == 0 || std::strcmp(command, "--help") == 0 || std::strcmp(command, "help") == 0) {
+      print_help(stdout);
+      return kExitOk;
+    }
+    if (std::strcmp(command, "plan") == 0) return run_plan_command(argc, argv);
+    if (std::strcmp(command, "bench") == 0) return run_bench_command(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "safepath %s: internal error: %s\n", command, e.what());
+    return kExitUsage;
+  }
+  std::fprintf(stderr, "safepath: unknown command '%s' (see 'safepath --help')\n", command);
+  return kExitUsage;
+}

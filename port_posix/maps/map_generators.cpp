@@ -1,0 +1,137 @@
+#include "port_posix/maps/map_generators.h"
+
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace safepath::posix {
+namespace {
+
+GridMap empty_map(int width, int height, std::uint8_t fill) {
+  GridMap map;
+  map.width = width;
+  map.height = height;
+  map.blocked.assign(static_cast<std::size_t>(width) * height, fill);
+  return map;
+}
+
+void set(GridMap& map, int x, int y, std::uint8_t v) {
+  if (x >= 0 && y >= 0 && x < map.width && y < map.height) map.blocked[static_cast<std::size_t>(y) * map.width + x] = v;
+}
+
+}  // namespace
+
+GridMap random_blocks_map(int width, int height, double density, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (auto& cell : map.blocked) cell = u(rng) < density ? 1 : 0;
+  return map;
+}
+
+GridMap random_rectangles_map(int width, int height, int count, int max_side, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  for (int i = 0; i < count; ++i) {
+    const int w = 1 + static_cast<int>(rng() % static_cast<unsigned>(max_side));
+    const int h = 1 + static_cast<int>(rng() % static_cast<unsigned>(max_side));
+    const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width));
+    const int y0 = static_cast<int>(rng() % static_cast<unsigned>(height));
+    for (int y = y0; y < y0 + h; ++y)
+      for (int x = x0; x < x0 + w; ++x) set(map, x, y, 1);
+  }
+  return map;
+}
+
+GridMap maze_map(int width, int height, int corridor, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 1);
+  const int pitch = corridor + 1;
+  const int cols = (width - 1) / pitch;
+  const int rows = (height - 1) / pitch;
+  if (cols < 1 || rows < 1) return empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  std::vector<char> visited(static_cast<std::size_t>(cols) * rows, 0);
+  auto carve_room = [&](int cx, int cy) {
+    for (int y = 0; y < corridor; ++y)
+      for (int x = 0; x < corridor; ++x) set(map, 1 + cx * pitch + x, 1 + cy * pitch + y, 0);
+  };
+  std::vector<std::pair<int, int>> stack = {{0, 0}};
+  visited[0] = 1;
+  carve_room(0, 0);
+  while (!stack.empty()) {
+    const auto [cx, cy] = stack.back();
+    int options[4];
+    int n = 0;
+    const int dx[4] = {1, -1, 0, 0};
+    const int dy[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      const int nx = cx + dx[k];
+      const int ny = cy + dy[k];
+      if (nx >= 0 && ny >= 0 && nx < cols && ny < rows && !visited[static_cast<std::size_t>(ny) * cols + nx]) options[n++] = k;
+    }
+    if (n == 0) {
+      stack.pop_back();
+      continue;
+    }
+    const int k = options[rng() % static_cast<unsigned>(n)];
+    const int nx = cx + dx[k];
+    const int ny = cy + dy[k];
+    visited[static_cast<std::size_t>(ny) * cols + nx] = 1;
+    carve_room(nx, ny);
+    // Open the wall between the two rooms.
+    for (int t = 0; t < corridor; ++t) {
+      if (dx[k] != 0) set(map, 1 + std::max(cx, nx) * pitch - 1, 1 + cy * pitch + t, 0);
+      else set(map, 1 + cx * pitch + t, 1 + std::max(cy, ny) * pitch - 1, 0);
+    }
+    stack.push_back({nx, ny});
+  }
+  return map;
+}
+
+GridMap rooms_map(int width, int height, int room_size, int door_width, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  const int pitch = room_size + 1;
+  for (int x = pitch; x < width; x += pitch)
+    for (int y = 0; y < height; ++y) set(map, x, y, 1);
+  for (int y = pitch; y < height; y += pitch)
+    for (int x = 0; x < width; ++x) set(map, x, y, 1);
+  // One door in every wall segment between two rooms.
+  for (int wy = 0; wy * pitch < height; ++wy) {
+    for (int wx = 0; wx * pitch < width; ++wx) {
+      const int room_x = wx * pitch;
+      const int room_y = wy * pitch;
+      const int span = std::max(1, room_size - door_width);
+      if (room_x + pitch < width) {  // door in the wall to the east
+        const int d = room_y + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+        for (int t = 0; t < door_width; ++t) set(map, room_x + pitch, d + t, 0);
+      }
+      if (room_y + pitch < height) {  // door in the wall to the south
+        const int d = room_x + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+        for (int t = 0; t < door_width; ++t) set(map, d + t, room_y + pitch, 0);
+      }
+    }
+  }
+  // Re-close wall crossings so doors never open at a corner post.
+  for (int x = pitch; x < width; x += pitch)
+    for (int y = pitch; y < height; y += pitch) set(map, x, y, 1);
+  return map;
+}
+
+Cell nearest_free(const GridMap& map, int x, int y) {
+  const int limit = std::max(map.width, map.height);
+  for (int r = 0; r <= limit; ++r) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        if (std::max(std::abs(dx), std::abs(dy)) != r) continue;
+        const int cx = x + dx;
+        const int cy = y + dy;
+        if (cx >= 0 && cy >= 0 && cx < map.width && cy < map.height && !map.is_blocked(cx, cy)) return {cx, cy};
+      }
+    }
+  }
+  return {-1, -1};
+}
+
+}  // namespace safepath::posix
