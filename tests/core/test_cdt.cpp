@@ -1,0 +1,35 @@
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include "core/planner.h"
+#include "port_posix/cli/planner_capacity.h"
+#include "port_posix/maps/map_generators.h"
+#include "tests/support/oracle.h"
+
+using namespace safepath;
+
+TEST_CASE("CDT classes equal an independent 4-connected BFS; unreachable cells are known", "[core][cdt]") {
+  auto planner = std::make_unique<Planner<48, 48>>();
+  for (std::uint32_t seed = 1; seed <= 80; ++seed) {
+    const auto map = seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
+    const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 48), static_cast<int>(seed * 5 % 48));
+    posix::load_obstacles(*planner, map);
+    planner->update_map();
+    planner->update_order(goal);
+    const auto dist = test::bfs4(map, goal.x, goal.y);
+    std::size_t reachable = 0;
+    for (int y = 0; y < 48; ++y) {
+      for (int x = 0; x < 48; ++x) {
+        const int d = dist[static_cast<std::size_t>(y) * 48 + x];
+        INFO("seed " << seed << " cell " << x << "," << y);
+        REQUIRE(planner->reachable(Cell{x, y}) == (d >= 0));
+        if (d >= 0) {
+          ++reachable;
+          REQUIRE(static_cast<int>(planner->cdt_class(Cell{x, y})) == d);
+        }
+      }
+    }
+    REQUIRE(planner->reachable_count() == reachable);
+  }
+}

@@ -1,0 +1,91 @@
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <memory>
+
+#include "core/planner.h"
+#include "port_posix/cli/planner_capacity.h"
+#include "port_posix/maps/map_generators.h"
+#include "tests/support/oracle.h"
+
+using namespace safepath;
+
+namespace {
+
+void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool converge) {
+  auto planner = std::make_unique<Planner<18, 14>>();
+  for (std::uint32_t seed = 1; seed <= 40; ++seed) {
+    const auto map = posix::random_blocks_map(18, 14, 0.12 + 0.02 * (seed % 6), seed);
+    const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 18), static_cast<int>(seed * 3 % 14));
+    const Cell start = posix::nearest_free(map, 17 - goal.x, 13 - goal.y);
+    posix::load_obstacles(*planner, map);
+    HnnParams p;
+    p.ks = ks;
+    p.dsafe_cells = dsafe;
+    p.A = A;
+    REQUIRE(planner->set_params(p) == ParamCheck::ok);
+    SweepBudget budget;
+    budget.sweeps = static_cast<std::uint32_t>(sweeps);
+    budget.until_converged = converge;
+    budget.tolerance = 1e-7f;
+    const PlanStatus status = planner->plan(start, goal, budget);
+    REQUIRE(status != PlanStatus::bad_params);
+    if (status != PlanStatus::ok) continue;  // no sweeps run without a path
+    std::vector<int> order;
+    test::bfs4(map, goal.x, goal.y, &order);
+    test::ReferenceParams rp;
+    rp.ks = ks;
+    rp.dsafe = dsafe;
+    rp.A = A;
+    const auto x = test::reference_field(map, goal.x, goal.y, rp, order, converge ? 400 : sweeps);
+    for (int y = 0; y < 14; ++y) {
+      for (int cx = 0; cx < 18; ++cx) {
+        const double ref = x[static_cast<std::size_t>(y) * 18 + cx];
+        const double got = planner->log_potential(Cell{cx, y});
+        INFO("seed " << seed << " cell " << cx << "," << y << " ref " << ref);
+        if (ref == 0.0) {
+          REQUIRE(got == -HUGE_VAL);
+        } else {
+          REQUIRE(ref > 1e-300);  // the reference itself must not have underflowed
+          REQUIRE(got == Approx(std::log(ref)).margin(2e-5));
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+
+TEST_CASE("Field after 1 and 2 sweeps equals a double-precision Gauss-Seidel reference", "[core][hnn]") {
+  compare_with_reference(5.0, 5.0, 32.0, 1, false);
+  compare_with_reference(5.0, 5.0, 32.0, 2, false);
+  compare_with_reference(0.0, 5.0, 16.0, 2, false);
+}
+
+TEST_CASE("Converged field equals the double-precision equilibrium", "[core][hnn]") {
+  compare_with_reference(5.0, 5.0, 32.0, 0, true);
+  compare_with_reference(10.0, 4.0, 12.0, 0, true);
+  compare_with_reference(0.0, 0.0, 32.0, 0, true);
+}
+
+TEST_CASE("The potential never underflows: a 385x385 maze with a 20,000-step path", "[core][hnn][underflow]") {
+  auto map = posix::maze_map(385, 385, 1, 3);
+  // The farthest cell from a corner by BFS gives a long unique path.
+  const Cell corner = posix::nearest_free(map, 1, 1);
+  const auto dist = test::bfs4(map, corner.x, corner.y);
+  int far = 0;
+  for (std::size_t i = 0; i < dist.size(); ++i) {
+    if (dist[i] > dist[static_cast<std::size_t>(far)]) far = static_cast<int>(i);
+  }
+  REQUIRE(dist[static_cast<std::size_t>(far)] >= 20000);
+  const Cell goal{far % 385, far / 385};
+  auto planner = std::make_unique<Planner<385, 385>>();
+  posix::load_obstacles(*planner, map);
+  SweepBudget budget;  // 2 sweeps
+  REQUIRE(planner->plan(corner, goal, budget) == PlanStatus::ok);
+  CHECK(planner->path().size() == static_cast<std::size_t>(dist[static_cast<std::size_t>(far)]) + 1);
+  // Every reached cell has a positive potential and an ascending neighbour.
+  CHECK(planner->count_cells_without_ascent() == 0);
+  CHECK(std::isfinite(planner->log_potential(corner)));
+  CHECK(planner->log_potential(corner) < -20000.0);  // far below double's range, still exact
+}

@@ -1,0 +1,175 @@
+// Property tests on hundreds of generated maps against independent oracles.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include "core/planner.h"
+#include "port_posix/cli/planner_capacity.h"
+#include "port_posix/maps/map_generators.h"
+#include "tests/support/oracle.h"
+#include "tests/support/path_checks.h"
+
+using namespace safepath;
+
+namespace {
+
+constexpr int kSize = 56;
+using TestPlanner = Planner<kSize, kSize>;
+
+posix::GridMap generated_map(std::uint32_t seed) {
+  const int w = 24 + static_cast<int>(seed * 13 % (kSize - 23));
+  const int h = 24 + static_cast<int>(seed * 7 % (kSize - 23));
+  switch (seed % 4) {
+    case 0: return posix::random_blocks_map(w, h, 0.10 + 0.05 * (seed % 5), seed);
+    case 1: return posix::maze_map(w, h, 1 + static_cast<int>(seed % 3), seed);
+    case 2: return posix::rooms_map(w, h, 5 + static_cast<int>(seed % 6), 1 + static_cast<int>(seed % 3), seed);
+    default: return posix::random_rectangles_map(w, h, 10 + static_cast<int>(seed % 20), 8, seed);
+  }
+}
+
+std::vector<std::pair<Cell, Cell>> queries(const posix::GridMap& map, std::uint32_t seed) {
+  std::vector<std::pair<Cell, Cell>> q;
+  for (std::uint32_t k = 0; k < 3; ++k) {
+    const std::uint32_t r = seed * 2654435761u + k * 40503u;
+    const Cell s = posix::nearest_free(map, static_cast<int>(r % 97 % map.width), static_cast<int>(r / 97 % map.height));
+    const Cell g = posix::nearest_free(map, static_cast<int>(r / 13 % map.width), static_cast<int>(r / 7 % map.height));
+    if (s.x >= 0 && g.x >= 0) q.push_back({s, g});
+  }
+  return q;
+}
+
+double mean_clearance(const TestPlanner& planner) {
+  double sum = 0;
+  for (std::size_t i = 0; i < planner.path().size(); ++i) sum += planner.clearance(planner.path_cell(i));
+  return sum / static_cast<double>(planner.path().size());
+}
+
+double share_touching(const TestPlanner& planner) {
+  std::size_t touching = 0;
+  for (std::size_t i = 0; i < planner.path().size(); ++i) touching += planner.clearance(planner.path_cell(i)) < 1.5 ? 1 : 0;
+  return static_cast<double>(touching) / static_cast<double>(planner.path().size());
+}
+
+}  // namespace
+
+TEST_CASE("Path exists iff reachable, every step legal, no local maxima after 1, 2 sweeps and convergence",
+          "[core][planner][property]") {
+  auto planner = std::make_unique<TestPlanner>();
+  int with_path = 0;
+  int without_path = 0;
+  for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+    const auto map = generated_map(seed);
+    posix::load_obstacles(*planner, map);
+    for (const auto& [start, goal] : queries(map, seed)) {
+      const bool reachable = std::isfinite(test::dijkstra_octile(map, start.x, start.y, goal.x, goal.y));
+      for (int mode = 0; mode < 3; ++mode) {
+        SweepBudget budget;
+        budget.sweeps = mode == 0 ? 1 : 2;
+        budget.until_converged = mode == 2;
+        const PlanStatus status = planner->plan(start, goal, budget);
+        INFO("seed " << seed << " start " << start.x << "," << start.y << " goal " << goal.x << "," << goal.y << " mode " << mode);
+        REQUIRE((status == PlanStatus::ok) == reachable);
+        REQUIRE_FALSE(planner->ascent_failed());
+        if (reachable) {
+          // Sweeps ran: every reached cell has a strictly ascending neighbour.
+          REQUIRE(planner->count_cells_without_ascent() == 0);
+          REQUIRE(test::path_problem(*planner, map, start, goal).empty());
+        } else {
+          REQUIRE(status == PlanStatus::no_path);
+        }
+      }
+      (reachable ? with_path : without_path) += 1;
+    }
+  }
+  // The generators must exercise both outcomes.
+  CHECK(with_path > 300);
+  CHECK(without_path > 10);
+}
+
+TEST_CASE("With ks = 0 and convergence, paths are octile-optimal within 0.5% (median)", "[core][planner][property]") {
+  auto planner = std::make_unique<TestPlanner>();
+  HnnParams params;
+  params.ks = 0.0;
+  REQUIRE(planner->set_params(params) == ParamCheck::ok);
+  std::vector<double> ratios;
+  for (std::uint32_t seed = 1; seed <= 200; ++seed) {
+    const auto map = generated_map(seed);
+    posix::load_obstacles(*planner, map);
+    for (const auto& [start, goal] : queries(map, seed)) {
+      const double optimal = test::dijkstra_octile(map, start.x, start.y, goal.x, goal.y);
+      if (!std::isfinite(optimal) || optimal < 1.0) continue;
+      SweepBudget budget;
+      budget.until_converged = true;
+      REQUIRE(planner->plan(start, goal, budget) == PlanStatus::ok);
+      ratios.push_back(planner->path_length() / optimal);
+    }
+  }
+  REQUIRE(ratios.size() > 300);
+  std::sort(ratios.begin(), ratios.end());
+  const double median = ratios[ratios.size() / 2];
+  INFO("median " << median << " worst " << ratios.back());
+  CHECK(ratios.front() >= 1.0 - 1e-9);  // nothing beats the optimum
+  CHECK(median <= 1.005);
+  CHECK(ratios.back() <= 1.06);
+}
+
+TEST_CASE("With ks > 0 paths keep further from obstacles than with ks = 0", "[core][planner][property]") {
+  auto planner = std::make_unique<TestPlanner>();
+  double clearance_shortest = 0, clearance_safe = 0, touching_shortest = 0, touching_safe = 0;
+  int count = 0;
+  for (std::uint32_t seed = 1; seed <= 200; ++seed) {
+    if (seed % 4 == 1) continue;  // 1-wide maze corridors leave no room to keep away
+    const auto map = generated_map(seed);
+    posix::load_obstacles(*planner, map);
+    for (const auto& [start, goal] : queries(map, seed)) {
+      HnnParams params;
+      params.ks = 0.0;
+      planner->set_params(params);
+      SweepBudget budget;
+      budget.until_converged = true;
+      if (planner->plan(start, goal, budget) != PlanStatus::ok || planner->path().size() < 10) continue;
+      clearance_shortest += mean_clearance(*planner);
+      touching_shortest += share_touching(*planner);
+      params.ks = 5.0;
+      planner->set_params(params);
+      REQUIRE(planner->plan(start, goal, budget) == PlanStatus::ok);
+      clearance_safe += mean_clearance(*planner);
+      touching_safe += share_touching(*planner);
+      ++count;
+    }
+  }
+  REQUIRE(count > 100);
+  INFO("mean clearance " << clearance_shortest / count << " -> " << clearance_safe / count << ", share touching "
+                         << touching_shortest / count << " -> " << touching_safe / count);
+  CHECK(clearance_safe > clearance_shortest * 1.05);
+  CHECK(touching_safe < touching_shortest * 0.8);
+}
+
+TEST_CASE("Bad inputs are refused with the right status", "[core][planner]") {
+  static Planner<12, 10, 8> planner;  // path buffer of 8 cells
+  planner.clear_map();
+  const SweepBudget budget;
+  CHECK(planner.plan(Cell{-1, 0}, Cell{5, 5}, budget) == PlanStatus::out_of_bounds);
+  CHECK(planner.plan(Cell{0, 0}, Cell{12, 5}, budget) == PlanStatus::out_of_bounds);
+  CHECK(planner.plan(Cell{0, 0}, Cell{5, 10}, budget) == PlanStatus::out_of_bounds);
+  planner.set_obstacle(Cell{0, 0}, true);
+  CHECK(planner.plan(Cell{0, 0}, Cell{5, 5}, budget) == PlanStatus::start_blocked);
+  CHECK(planner.plan(Cell{1, 1}, Cell{0, 0}, budget) == PlanStatus::goal_blocked);
+  // A wall splits the map: no path.
+  for (int y = 0; y < 10; ++y) planner.set_obstacle(Cell{6, y}, true);
+  CHECK(planner.plan(Cell{1, 1}, Cell{9, 5}, budget) == PlanStatus::no_path);
+  CHECK(planner.path().empty());
+  // Path longer than the 8-cell buffer.
+  planner.clear_map();
+  CHECK(planner.plan(Cell{0, 0}, Cell{11, 0}, budget) == PlanStatus::path_too_long);
+  CHECK(planner.plan(Cell{0, 0}, Cell{7, 0}, budget) == PlanStatus::ok);
+  CHECK(planner.path().size() == 8);
+  CHECK_FALSE(planner.set_obstacle(Cell{12, 0}, true));
+  // Start equals goal: a one-cell path.
+  CHECK(planner.plan(Cell{3, 3}, Cell{3, 3}, budget) == PlanStatus::ok);
+  CHECK(planner.path().size() == 1);
+  CHECK(planner.path_length() == 0.0);
+}
