@@ -7,19 +7,23 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(SAFEPATH_BUILD_TESTS "Build the host test suite" ON)
+option(SAFEPATH_BUILD_TESTS "Build the host test suite (needs Debian's catch2)" ON)
+option(SAFEPATH_REQUIRE_TESTS "Fail configuration when Catch2 is missing" OFF)
 option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
 
 set(SAFEPATH_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion)
 if(SAFEPATH_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  # GCC 12 reports false -Wmaybe-uninitialized in libstdc++ (std::function
+  # inside <regex>, pulled in by Catch2) when ASan instruments it.
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all
+                      -Wno-maybe-uninitialized)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
 # core/ and hal/: header-only, freestanding C++17 (no heap, exceptions, RTTI, OS).
 add_library(safepath_core INTERFACE)
 target_include_directories(safepath_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(safepath_core INTERFACE ${SAFEPATH_WARNINGS})
+target_compile_options(safepath_core INTERFACE ${SAFEPATH_WARNINGS} -ffp-contract=off)
 
 # Guard: every core header compiles without exceptions or RTTI, on the host
 # too, so a stray include fails here before it fails on a target.
@@ -30,6 +34,14 @@ target_compile_options(safepath_core_freestanding_check PRIVATE -fno-exceptions 
 add_subdirectory(port_posix)
 
 if(SAFEPATH_BUILD_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(Catch2 2 QUIET)
+  if(Catch2_FOUND)
+    include(CTest)
+    include(Catch)
+    add_subdirectory(tests)
+  elseif(SAFEPATH_REQUIRE_TESTS)
+    message(FATAL_ERROR "Catch2 v2 not found: install Debian's catch2 (cmake -P tests/run_tests.cmake does)")
+  else()
+    message(WARNING "Catch2 v2 not found: tests are not built (cmake -P tests/run_tests.cmake installs it)")
+  endif()
 endif()

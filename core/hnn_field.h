@@ -20,6 +20,7 @@
 #include "core/ext_float.h"
 #include "core/grid.h"
 #include "core/hnn_params.h"
+#include "core/lanes.h"
 
 namespace safepath {
 
@@ -38,6 +39,7 @@ class HnnField {
     const double log2_b = std::log2(params.decay());
     const double log2_m_over_a = std::log2(params.m / params.A);
     diagonal_weight_ = ExtFloat::from_log2(kDiagonalWeightExponent * log2_b);
+    build_row_lanes();
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
     for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) {
       const double d = std::sqrt(static_cast<double>(sq));
@@ -48,7 +50,7 @@ class HnnField {
   }
 
   void reset() {
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+    for (std::size_t i = 0; i < Shape::kPaddedCells + 1; ++i) {
       mantissa_[i] = 0.0f;
       exponent_[i] = ExtFloat::kZeroExponent;
     }
@@ -62,31 +64,28 @@ class HnnField {
               const DistSq* dist_sq) {
     if (count == 0) return 0.0f;
     float max_rise = update_target(order[0], flags, dist_sq);
-    const float diagonal_mantissa = diagonal_weight_.mantissa;
-    const std::int32_t diagonal_exponent = diagonal_weight_.exponent;
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    const lanes::F4 middle_weight = {1.0f, 0.0f, 1.0f, 0.0f};
+    const lanes::I4 middle_offset = {0, ExtFloat::kZeroExponent, 0, ExtFloat::kZeroExponent};
     for (std::size_t q = 1; q < count; ++q) {
       const std::size_t i = order[q];
-      const std::uint8_t cell_flags = flags[i];
-      float mant[kNeighbourCount];
-      std::int32_t expo[kNeighbourCount];
-      for (int k = 0; k < kOrthogonalCount; ++k) {
-        const std::size_t j = i + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(Shape::kOffset[k]));
-        mant[k] = mantissa_[j];
-        expo[k] = exponent_[j];
-      }
-      for (int k = kOrthogonalCount; k < kNeighbourCount; ++k) {
-        const std::size_t j = i + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(Shape::kOffset[k]));
-        const bool legal = (cell_flags & cell_flag::diagonal_bit(k)) != 0;
-        mant[k] = legal ? mantissa_[j] * diagonal_mantissa : 0.0f;
-        expo[k] = legal ? exponent_[j] + diagonal_exponent : ExtFloat::kZeroExponent;
-      }
-      std::int32_t top = expo[0];
-      for (int k = 1; k < kNeighbourCount; ++k) top = expo[k] > top ? expo[k] : top;
+      // Three rows of four lanes: (x-1, x, x+1, x+2) above, level, below.
+      // Per-lane weights and exponent offsets carry w0, the corner-cutting
+      // rule and the unused lanes (weight 0, exponent pushed to "zero").
+      const RowLanes& rows = row_lanes_[flags[i] >> cell_flag::kDiagonalShift];
+      const std::size_t above = i - kStride - 1;
+      const std::size_t level = i - 1;
+      const std::size_t below = i + kStride - 1;
+      const lanes::I4 e_above = lanes::load(exponent_ + above) + rows.above_offset;
+      const lanes::I4 e_level = lanes::load(exponent_ + level) + middle_offset;
+      const lanes::I4 e_below = lanes::load(exponent_ + below) + rows.below_offset;
+      const std::int32_t top = lanes::horizontal_max(lanes::max(lanes::max(e_above, e_level), e_below));
       if (top < ExtFloat::kZeroThreshold) continue;  // no neighbour reached yet
-      float sum = 0.0f;
-      for (int k = 0; k < kNeighbourCount; ++k) {
-        sum += mant[k] * pow2_negative(static_cast<std::uint32_t>(top - expo[k]));
-      }
+      const lanes::I4 top4 = {top, top, top, top};
+      const lanes::F4 terms = lanes::load(mantissa_ + above) * rows.above_weight * lanes::pow2_negative(top4 - e_above) +
+                              lanes::load(mantissa_ + level) * middle_weight * lanes::pow2_negative(top4 - e_level) +
+                              lanes::load(mantissa_ + below) * rows.below_weight * lanes::pow2_negative(top4 - e_below);
+      const float sum = lanes::horizontal_sum(terms);
       const ExtFloat& coefficient = coefficient_[coefficient_slot(dist_sq[i])];
       const ExtFloat updated = ext_normalise(sum * coefficient.mantissa, top + coefficient.exponent);
       const ExtFloat old{mantissa_[i], exponent_[i]};
@@ -110,6 +109,32 @@ class HnnField {
   }
 
  private:
+  struct RowLanes {
+    lanes::F4 above_weight;
+    lanes::F4 below_weight;
+    lanes::I4 above_offset;
+    lanes::I4 below_offset;
+  };
+  static constexpr int kDiagonalMaskCount = 16;
+
+  // Lane j of the row above is neighbour (x - 1 + j, y - 1): NW (7), N (3),
+  // NE (5), unused; below: SW (6), S (2), SE (4), unused.
+  void build_row_lanes() {
+    const float wd = diagonal_weight_.mantissa;
+    const std::int32_t ed = diagonal_weight_.exponent;
+    constexpr std::int32_t kOff = ExtFloat::kZeroExponent;
+    for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
+      const auto bit = [mask](int direction) {
+        return (mask & (1 << (direction - kOrthogonalCount))) != 0;
+      };
+      RowLanes& r = row_lanes_[mask];
+      r.above_weight = lanes::F4{bit(7) ? wd : 0.0f, 1.0f, bit(5) ? wd : 0.0f, 0.0f};
+      r.below_weight = lanes::F4{bit(6) ? wd : 0.0f, 1.0f, bit(4) ? wd : 0.0f, 0.0f};
+      r.above_offset = lanes::I4{bit(7) ? ed : kOff, 0, bit(5) ? ed : kOff, kOff};
+      r.below_offset = lanes::I4{bit(6) ? ed : kOff, 0, bit(4) ? ed : kOff, kOff};
+    }
+  }
+
   // x_T = I/A + (m/A) ws_T sum_j w0_Tj x_j.
   template <typename DistSq>
   float update_target(std::size_t target, const std::uint8_t* flags, const DistSq* dist_sq) {
@@ -144,8 +169,11 @@ class HnnField {
     return rise > max_rise ? rise : max_rise;
   }
 
-  float mantissa_[Shape::kPaddedCells] = {};
-  std::int32_t exponent_[Shape::kPaddedCells] = {};
+  // One slack element: the last lane of the bottom-right cell's row below
+  // reads one past the padded grid (with weight 0).
+  float mantissa_[Shape::kPaddedCells + 1] = {};
+  std::int32_t exponent_[Shape::kPaddedCells + 1] = {};
+  RowLanes row_lanes_[kDiagonalMaskCount] = {};
   ExtFloat coefficient_[kCoefficientCount] = {};
   ExtFloat diagonal_weight_{};
   ExtFloat input_{};

@@ -1,5 +1,3 @@
-find_package(Catch2 2 REQUIRED)
-include(Catch)
 
 add_executable(safepath_tests
   test_main.cpp
@@ -10,8 +8,44 @@ add_executable(safepath_tests
   core/test_hnn_field.cpp
   core/test_planner_properties.cpp
   core/test_movingai.cpp
+  core/test_online.cpp
+  port_posix/test_grid_map.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2)
 target_compile_options(safepath_tests PRIVATE ${SAFEPATH_WARNINGS})
 catch_discover_tests(safepath_tests)
+
+# Global operator new / malloc are replaced here, so this test has its own binary.
+add_executable(safepath_allocation_tests test_main.cpp core/test_allocation.cpp)
+target_link_libraries(safepath_allocation_tests PRIVATE safepath_posix Catch2::Catch2)
+target_compile_options(safepath_allocation_tests PRIVATE ${SAFEPATH_WARNINGS})
+catch_discover_tests(safepath_allocation_tests)
+
+# The CLI as a user runs it: exit codes, one-line errors, outputs.
+set(CLI_CASE ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_case.sh)
+set(OFFICE ${PROJECT_SOURCE_DIR}/port_posix/worlds/office.map)
+set(CLI_DATA ${CMAKE_CURRENT_SOURCE_DIR}/cli/data)
+function(safepath_cli_case name expected stream needle)
+  add_test(NAME cli.${name} COMMAND sh ${CLI_CASE} ${expected} ${stream} "${needle}" -- $<TARGET_FILE:safepath> ${ARGN})
+endfunction()
+safepath_cli_case(help 0 stdout "usage: safepath plan" plan --help)
+safepath_cli_case(top_help 0 stdout "commands:" --help)
+safepath_cli_case(plan_ok 0 stdout "\"status\":\"ok\"" plan --map ${OFFICE} --start 5,5 --goal 94,94 --json)
+safepath_cli_case(plan_converge 0 stdout "\"converged\":true" plan --map ${OFFICE} --start 5,5 --goal 94,94 --converge --json)
+safepath_cli_case(start_blocked 1 stdout "\"status\":\"start_blocked\"" plan --map ${OFFICE} --start 0,0 --goal 94,94 --json)
+safepath_cli_case(goal_blocked 1 stdout "\"status\":\"goal_blocked\"" plan --map ${OFFICE} --start 5,5 --goal 99,99 --json)
+safepath_cli_case(no_path 1 stdout "\"status\":\"no_path\"" plan --map ${CLI_DATA}/split.map --start 1,1 --goal 8,1 --json)
+safepath_cli_case(out_of_bounds 1 stdout "\"status\":\"out_of_bounds\"" plan --map ${OFFICE} --start 5,5 --goal 100,5 --json)
+safepath_cli_case(paper_params 2 stderr "strictly greater than 2*m*d" plan --map ${OFFICE} --start 5,5 --goal 94,94 --A 8 --m 1)
+safepath_cli_case(bad_number 2 stderr "--ks needs a number" plan --map ${OFFICE} --start 5,5 --goal 94,94 --ks abc)
+safepath_cli_case(missing_map 2 stderr "cannot open map file" plan --map /nonexistent.map --start 1,1 --goal 2,2)
+safepath_cli_case(missing_goal 2 stderr "--goal is required" plan --map ${OFFICE} --start 1,1)
+safepath_cli_case(unknown_option 2 stderr "unknown option '--frobnicate'" plan --frobnicate)
+safepath_cli_case(bad_cell 2 stderr "--start needs X,Y" plan --map ${OFFICE} --start 1 --goal 2,2)
+safepath_cli_case(malformed_map 2 stderr "row 1 has 3 cells, expected 4" plan --map ${CLI_DATA}/short_row.map --start 0,0 --goal 1,0)
+safepath_cli_case(oversized_map 2 stderr "largest compiled planner capacity is 1024x1024" plan --map ${CLI_DATA}/oversized.map --start 0,0 --goal 1,0)
+safepath_cli_case(pgm_map 0 stdout "\"status\":\"ok\"" plan --map ${CLI_DATA}/room.pgm --start 1,1 --goal 6,4 --json)
+safepath_cli_case(unknown_command 2 stderr "unknown command 'fly'" fly)
+safepath_cli_case(bench_help 0 stdout "usage: safepath bench" bench --help)
+add_test(NAME cli.outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})

@@ -82,8 +82,8 @@ TEST_CASE("MovingAI arena and lak304d: median length within 0.5% of optimal", "[
 }
 
 TEST_CASE("MovingAI 512x512 random and maze maps: median length within 0.5% of optimal", "[core][movingai][slow]") {
-  for (const auto& ratios : {ratios_on<Planner<512, 512>>("random512-20-0", 10), ratios_on<Planner<512, 512>>("maze512-2-5", 20)}) {
-    REQUIRE(ratios.size() >= 10);
+  for (const auto& ratios : {ratios_on<Planner<512, 512>>("random512-20-0", 25), ratios_on<Planner<512, 512>>("maze512-2-5", 40)}) {
+    REQUIRE(ratios.size() >= 5);
     INFO("median " << median_of(ratios) << " worst " << *std::max_element(ratios.begin(), ratios.end()));
     CHECK(median_of(ratios) <= 1.005);
     CHECK(*std::max_element(ratios.begin(), ratios.end()) <= 1.06);

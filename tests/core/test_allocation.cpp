@@ -1,0 +1,95 @@
+// Planning must not touch the heap: global operator new (and, outside the
+// sanitizer build, malloc) are replaced by counting versions.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "core/planner.h"
+#include "port_posix/maps/map_generators.h"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+void count() {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
+}  // namespace
+
+void* operator new(std::size_t size) {
+  count();
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t size) {
+  count();
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  count();
+  return std::malloc(size ? size : 1);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  count();
+  return std::malloc(size ? size : 1);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+#if !defined(__SANITIZE_ADDRESS__)
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void* malloc(std::size_t size) {
+  count();
+  return __libc_malloc(size);
+}
+extern "C" void* calloc(std::size_t n, std::size_t size) {
+  count();
+  return __libc_calloc(n, size);
+}
+extern "C" void* realloc(void* p, std::size_t size) {
+  count();
+  return __libc_realloc(p, size);
+}
+#endif
+
+namespace {
+safepath::Planner<200, 200> g_planner;  // static placement, as on a target
+}
+
+TEST_CASE("Planning a path on a 200x200 map allocates nothing", "[core][allocation]") {
+  using namespace safepath;
+  const auto map = posix::random_blocks_map(200, 200, 0.15, 11);
+  const Cell start = posix::nearest_free(map, 1, 1);
+  const Cell goal = posix::nearest_free(map, 198, 198);
+  for (int y = 0; y < 200; ++y)
+    for (int x = 0; x < 200; ++x) g_planner.set_obstacle(Cell{x, y}, map.is_blocked(x, y));
+  g_allocations = 0;
+  g_counting = true;
+  const PlanStatus first = g_planner.plan(start, goal, SweepBudget{});
+  g_planner.set_obstacle(Cell{100, 100}, true);  // an on-line edit and re-plan
+  const PlanStatus second = g_planner.plan(start, goal, SweepBudget{});
+  SweepBudget converge;
+  converge.until_converged = true;
+  const PlanStatus third = g_planner.plan(start, goal, converge);
+  g_counting = false;
+  REQUIRE(first == PlanStatus::ok);
+  REQUIRE(second == PlanStatus::ok);
+  REQUIRE(third == PlanStatus::ok);
+  CHECK(g_planner.path().size() > 200);
+  CHECK(g_allocations.load() == 0);
+}
+
+TEST_CASE("The allocation counter itself counts", "[core][allocation]") {
+  g_allocations = 0;
+  g_counting = true;
+  int* volatile p = new int(3);
+  g_counting = false;
+  delete p;
+  CHECK(g_allocations.load() >= 1);
+}
