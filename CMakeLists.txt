@@ -11,6 +11,16 @@ option(SAFEPATH_BUILD_TESTS "Build the host test suite (needs Debian's catch2)" 
 option(SAFEPATH_REQUIRE_TESTS "Fail configuration when Catch2 is missing" OFF)
 option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
 
+# x86-64-v2 (SSE4.2, every x86-64 CPU since about 2009) gives the sweep's
+# four-lane integer min/max single instructions. Override with
+# -DSAFEPATH_HOST_ARCH=native, or set it empty for the plain x86-64 baseline.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set(SAFEPATH_HOST_ARCH "x86-64-v2" CACHE STRING "-march for host builds (empty: compiler default)")
+  if(SAFEPATH_HOST_ARCH)
+    add_compile_options(-march=${SAFEPATH_HOST_ARCH})
+  endif()
+endif()
+
 set(SAFEPATH_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion)
 if(SAFEPATH_SANITIZE)
   # GCC 12 reports false -Wmaybe-uninitialized in libstdc++ (std::function

@@ -17,14 +17,18 @@ class ConstrainedDistance {
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
   static constexpr Index kUnreached = Shape::kNoIndex;
+  static constexpr Index kWall = static_cast<Index>(Shape::kNoIndex - 1);  // blocked: never enters the search
 
   // flags: padded cell flags; cells with any cell_flag::kBlocked bit are walls.
   // Returns the number of reachable cells (0 if the target itself is blocked).
   std::size_t compute(const std::uint8_t* flags, Index target) {
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) class_[i] = kUnreached;
+    // Walls are marked in class_ itself so the search tests one array.
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+      class_[i] = (flags[i] & cell_flag::kBlocked) ? kWall : kUnreached;
+    }
     order_count_ = 0;
     max_class_ = 0;
-    if (flags[target] & cell_flag::kBlocked) return 0;
+    if (class_[target] == kWall) return 0;
     class_[target] = 0;
     order_[order_count_++] = target;
     // Every free cell enters the queue at most once: the loop is bounded by W*H.
@@ -33,7 +37,7 @@ class ConstrainedDistance {
       const Index next_class = static_cast<Index>(class_[cell] + 1);
       for (int direction = 0; direction < kOrthogonalCount; ++direction) {
         const Index neighbour = static_cast<Index>(cell + Shape::kOffset[direction]);
-        if ((flags[neighbour] & cell_flag::kBlocked) || class_[neighbour] != kUnreached) continue;
+        if (class_[neighbour] != kUnreached) continue;
         class_[neighbour] = next_class;
         order_[order_count_++] = neighbour;
       }
@@ -44,8 +48,9 @@ class ConstrainedDistance {
 
   std::size_t reachable_count() const { return order_count_; }
   const Index* order() const { return order_; }
-  Index class_of(Index padded_index) const { return class_[padded_index]; }
-  bool reachable(Index padded_index) const { return class_[padded_index] != kUnreached; }
+  // BFS distance to the target; kUnreached for unreachable or blocked cells.
+  Index class_of(Index padded_index) const { return reachable(padded_index) ? class_[padded_index] : kUnreached; }
+  bool reachable(Index padded_index) const { return class_[padded_index] < kWall; }
   Index max_class() const { return max_class_; }
 
  private:

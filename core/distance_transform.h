@@ -34,73 +34,112 @@ class DistanceTransform {
     constexpr std::int32_t kStride = Shape::kStride;
     constexpr std::int32_t kRows = H + 2;
     // Phase 1: vertical distance g to the nearest obstacle in the column,
-    // done row by row so memory is walked in order.
+    // done row by row so memory is walked in order (and vectorises).
     for (std::int32_t x = 0; x < kStride; ++x) {
       dist_sq[x] = (flags[x] & cell_flag::kObstacle) ? 0 : static_cast<DistSq>(kRows);
     }
     for (std::int32_t y = 1; y < kRows; ++y) {
-      const std::size_t row = static_cast<std::size_t>(y) * kStride;
+      const std::uint8_t* __restrict row_flags = flags + static_cast<std::size_t>(y) * kStride;
+      const DistSq* __restrict up = dist_sq + static_cast<std::size_t>(y - 1) * kStride;
+      DistSq* __restrict row = dist_sq + static_cast<std::size_t>(y) * kStride;
       for (std::int32_t x = 0; x < kStride; ++x) {
-        const std::size_t i = row + static_cast<std::size_t>(x);
-        dist_sq[i] = (flags[i] & cell_flag::kObstacle)
-                         ? DistSq{0}
-                         : static_cast<DistSq>(dist_sq[i - kStride] + 1u);
+        row[x] = (row_flags[x] & cell_flag::kObstacle) ? DistSq{0} : static_cast<DistSq>(up[x] + 1u);
       }
     }
     for (std::int32_t y = kRows - 2; y >= 0; --y) {
-      const std::size_t row = static_cast<std::size_t>(y) * kStride;
+      const DistSq* __restrict down = dist_sq + static_cast<std::size_t>(y + 1) * kStride;
+      DistSq* __restrict row = dist_sq + static_cast<std::size_t>(y) * kStride;
       for (std::int32_t x = 0; x < kStride; ++x) {
-        const std::size_t i = row + static_cast<std::size_t>(x);
-        const DistSq below = static_cast<DistSq>(dist_sq[i + kStride] + 1u);
-        if (below < dist_sq[i]) dist_sq[i] = below;
+        const DistSq below = static_cast<DistSq>(down[x] + 1u);
+        row[x] = below < row[x] ? below : row[x];
       }
     }
-    // Phase 2: lower envelope of the parabolas (x - i)^2 + g(i)^2 per row.
+    // Phase 2, per row: D(x) = min over x' of (x - x')^2 + g(x')^2.
     for (std::int32_t y = 0; y < kRows; ++y) {
       DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
-      for (std::int32_t x = 0; x < kStride; ++x) column_distance_[x] = row[x];
-      std::int32_t q = 0;
-      envelope_site_[0] = 0;
-      envelope_start_[0] = 0;
-      for (std::int32_t u = 1; u < kStride; ++u) {
-        while (q >= 0 && parabola(envelope_start_[q], envelope_site_[q]) >
-                             parabola(envelope_start_[q], u)) {
-          --q;
-        }
-        if (q < 0) {
-          q = 0;
-          envelope_site_[0] = u;
-        } else {
-          const std::int64_t w = 1 + separation(envelope_site_[q], u);
-          if (w < kStride) {
-            ++q;
-            envelope_site_[q] = u;
-            envelope_start_[q] = static_cast<std::int32_t>(w);
-          }
-        }
+      std::int64_t column_sum = 0;
+      for (std::int32_t x = 0; x < kStride; ++x) {
+        column_distance_[x] = static_cast<std::int32_t>(row[x]);
+        column_sum += column_distance_[x];
       }
-      for (std::int32_t u = kStride - 1; u >= 0; --u) {
-        row[u] = static_cast<DistSq>(parabola(u, envelope_site_[q]));
-        if (u == envelope_start_[q]) --q;
+      if (column_sum <= kWindowBudget * kStride) {
+        row_by_window(row);
+      } else {
+        row_by_envelope(row);
       }
     }
   }
 
  private:
-  std::int64_t parabola(std::int32_t x, std::int32_t site) const {
-    const std::int64_t dx = x - site;
-    const std::int64_t g = column_distance_[site];
+  // Rows whose mean vertical distance is small (cluttered maps) are cheaper
+  // to finish by a bounded search; open rows use the lower envelope. Both
+  // are exact, and the budget keeps the window search O(N) overall.
+  static constexpr std::int64_t kWindowBudget = 8;
+
+  // Only x' with |x - x'| < g(x) can beat g(x)^2, and the border columns
+  // (g = 0) bound the search at the row ends.
+  void row_by_window(DistSq* row) {
+    for (std::int32_t x = 0; x < Shape::kStride; ++x) column_square_[x] = column_distance_[x] * column_distance_[x];
+    for (std::int32_t x = 0; x < Shape::kStride; ++x) {
+      std::int32_t best = column_square_[x];
+      const std::int32_t reach = x < Shape::kStride - 1 - x ? x : Shape::kStride - 1 - x;
+      const std::int32_t limit = column_distance_[x] < reach ? column_distance_[x] : reach;
+      for (std::int32_t d = 1; d <= limit && d * d < best; ++d) {
+        const std::int32_t left = d * d + column_square_[x - d];
+        const std::int32_t right = d * d + column_square_[x + d];
+        const std::int32_t nearer = left < right ? left : right;
+        best = nearer < best ? nearer : best;
+      }
+      row[x] = static_cast<DistSq>(best);
+    }
+  }
+
+  // Meijster's lower envelope of the parabolas (x - i)^2 + g(i)^2.
+  void row_by_envelope(DistSq* row) {
+    constexpr std::int32_t kStride = Shape::kStride;
+    std::int32_t q = 0;
+    envelope_site_[0] = 0;
+    envelope_start_[0] = 0;
+    for (std::int32_t u = 1; u < kStride; ++u) {
+      while (q >= 0 && parabola(envelope_start_[q], envelope_site_[q]) > parabola(envelope_start_[q], u)) {
+        --q;
+      }
+      if (q < 0) {
+        q = 0;
+        envelope_site_[0] = u;
+      } else {
+        const std::int32_t w = 1 + separation(envelope_site_[q], u);
+        if (w < kStride) {
+          ++q;
+          envelope_site_[q] = u;
+          envelope_start_[q] = w;
+        }
+      }
+    }
+    for (std::int32_t u = kStride - 1; u >= 0; --u) {
+      row[u] = static_cast<DistSq>(parabola(u, envelope_site_[q]));
+      if (u == envelope_start_[q]) --q;
+    }
+  }
+
+  // Every term stays below 2 * (W + H + 4)^2, which int32 holds for the
+  // grids this planner is meant for.
+  static_assert(2.0 * (W + H + 4.0) * (W + H + 4.0) < 2147483647.0, "grid too large for int32 EDT arithmetic");
+
+  std::int32_t parabola(std::int32_t x, std::int32_t site) const {
+    const std::int32_t dx = x - site;
+    const std::int32_t g = column_distance_[site];
     return dx * dx + g * g;
   }
   // First x at which the parabola of site u lies below that of site i (i < u).
-  std::int64_t separation(std::int32_t i, std::int32_t u) const {
-    const std::int64_t gi = column_distance_[i];
-    const std::int64_t gu = column_distance_[u];
-    const std::int64_t num = static_cast<std::int64_t>(u) * u - static_cast<std::int64_t>(i) * i + gu * gu - gi * gi;
-    return num / (2 * static_cast<std::int64_t>(u - i));
+  std::int32_t separation(std::int32_t i, std::int32_t u) const {
+    const std::int32_t gi = column_distance_[i];
+    const std::int32_t gu = column_distance_[u];
+    return (u * u - i * i + gu * gu - gi * gi) / (2 * (u - i));
   }
 
-  std::uint32_t column_distance_[Shape::kStride] = {};
+  std::int32_t column_distance_[Shape::kStride] = {};
+  std::int32_t column_square_[Shape::kStride] = {};
   std::int32_t envelope_site_[Shape::kStride] = {};
   std::int32_t envelope_start_[Shape::kStride] = {};
 };

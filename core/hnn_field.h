@@ -16,6 +16,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "core/ext_float.h"
 #include "core/grid.h"
@@ -57,21 +58,22 @@ class HnnField {
   }
 
   // One Gauss-Seidel sweep over `count` cells in CDT order (order[0] is the
-  // target). Returns the largest relative rise of x over the sweep (infinity
-  // when a cell rose from 0), so callers can test convergence.
-  template <typename DistSq>
+  // target). With TrackRise, returns the largest relative rise of x over the
+  // sweep (infinity when a cell rose from 0) so callers can test
+  // convergence; without, returns 0 and skips that work.
+  template <bool TrackRise, typename DistSq>
   float sweep(const Index* order, std::size_t count, const std::uint8_t* flags,
               const DistSq* dist_sq) {
     if (count == 0) return 0.0f;
     float max_rise = update_target(order[0], flags, dist_sq);
     constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
-    const lanes::F4 middle_weight = {1.0f, 0.0f, 1.0f, 0.0f};
     const lanes::I4 middle_offset = {0, ExtFloat::kZeroExponent, 0, ExtFloat::kZeroExponent};
+    const lanes::I4 no_fraction = {0, 0, 0, 0};
     for (std::size_t q = 1; q < count; ++q) {
       const std::size_t i = order[q];
       // Three rows of four lanes: (x-1, x, x+1, x+2) above, level, below.
-      // Per-lane weights and exponent offsets carry w0, the corner-cutting
-      // rule and the unused lanes (weight 0, exponent pushed to "zero").
+      // Per-lane exponent offsets and weight fraction bits carry w0; the
+      // corner-cutting rule and unused lanes push the exponent to "zero".
       const RowLanes& rows = row_lanes_[flags[i] >> cell_flag::kDiagonalShift];
       const std::size_t above = i - kStride - 1;
       const std::size_t level = i - 1;
@@ -82,15 +84,16 @@ class HnnField {
       const std::int32_t top = lanes::horizontal_max(lanes::max(lanes::max(e_above, e_level), e_below));
       if (top < ExtFloat::kZeroThreshold) continue;  // no neighbour reached yet
       const lanes::I4 top4 = {top, top, top, top};
-      const lanes::F4 terms = lanes::load(mantissa_ + above) * rows.above_weight * lanes::pow2_negative(top4 - e_above) +
-                              lanes::load(mantissa_ + level) * middle_weight * lanes::pow2_negative(top4 - e_level) +
-                              lanes::load(mantissa_ + below) * rows.below_weight * lanes::pow2_negative(top4 - e_below);
+      const lanes::F4 terms =
+          lanes::load(mantissa_ + above) * lanes::scaled_pow2_negative(top4 - e_above, rows.above_fraction) +
+          lanes::load(mantissa_ + level) * lanes::scaled_pow2_negative(top4 - e_level, no_fraction) +
+          lanes::load(mantissa_ + below) * lanes::scaled_pow2_negative(top4 - e_below, rows.below_fraction);
       const float sum = lanes::horizontal_sum(terms);
       const ExtFloat& coefficient = coefficient_[coefficient_slot(dist_sq[i])];
       const ExtFloat updated = ext_normalise(sum * coefficient.mantissa, top + coefficient.exponent);
       const ExtFloat old{mantissa_[i], exponent_[i]};
       if (ext_less(old, updated)) {
-        max_rise = track_rise(max_rise, old, updated);
+        if (TrackRise) max_rise = track_rise(max_rise, old, updated);
         mantissa_[i] = updated.mantissa;
         exponent_[i] = updated.exponent;
       }
@@ -110,17 +113,19 @@ class HnnField {
 
  private:
   struct RowLanes {
-    lanes::F4 above_weight;
-    lanes::F4 below_weight;
-    lanes::I4 above_offset;
+    lanes::I4 above_offset;    // w0 exponent, or "zero" for illegal and unused lanes
     lanes::I4 below_offset;
+    lanes::I4 above_fraction;  // fraction bits of w0's mantissa (0 orthogonally)
+    lanes::I4 below_fraction;
   };
   static constexpr int kDiagonalMaskCount = 16;
 
   // Lane j of the row above is neighbour (x - 1 + j, y - 1): NW (7), N (3),
   // NE (5), unused; below: SW (6), S (2), SE (4), unused.
   void build_row_lanes() {
-    const float wd = diagonal_weight_.mantissa;
+    std::uint32_t wd_bits;
+    std::memcpy(&wd_bits, &diagonal_weight_.mantissa, sizeof wd_bits);
+    const std::int32_t fd = static_cast<std::int32_t>(wd_bits & 0x007FFFFFu);
     const std::int32_t ed = diagonal_weight_.exponent;
     constexpr std::int32_t kOff = ExtFloat::kZeroExponent;
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
@@ -128,8 +133,8 @@ class HnnField {
         return (mask & (1 << (direction - kOrthogonalCount))) != 0;
       };
       RowLanes& r = row_lanes_[mask];
-      r.above_weight = lanes::F4{bit(7) ? wd : 0.0f, 1.0f, bit(5) ? wd : 0.0f, 0.0f};
-      r.below_weight = lanes::F4{bit(6) ? wd : 0.0f, 1.0f, bit(4) ? wd : 0.0f, 0.0f};
+      r.above_fraction = lanes::I4{fd, 0, fd, 0};
+      r.below_fraction = lanes::I4{fd, 0, fd, 0};
       r.above_offset = lanes::I4{bit(7) ? ed : kOff, 0, bit(5) ? ed : kOff, kOff};
       r.below_offset = lanes::I4{bit(6) ? ed : kOff, 0, bit(4) ? ed : kOff, kOff};
     }

@@ -32,10 +32,13 @@ inline std::int32_t horizontal_max(I4 v) {
 }
 // (v0 + v2) + (v1 + v3): a fixed order, the same on every target.
 inline float horizontal_sum(F4 v) { return (v[0] + v[2]) + (v[1] + v[3]); }
-// 2^-shift per lane for shift >= 0; lanes with shift >= 127 give 0.
-inline F4 pow2_negative(I4 shift) {
-  const I4 clamped = min(shift, I4{127, 127, 127, 127});
-  const I4 bits = (I4{127, 127, 127, 127} - clamped) << 23;
+// factor * 2^-shift per lane for shift >= 0, where mantissa_bits holds the
+// 23 fraction bits of a factor in [1, 2). Shifts clamp at 126 so a result is
+// never denormal (denormal arithmetic is very slow on many CPUs); a clamped
+// lane is below 2^-125 and vanishes against the sums it joins, which are >= 1.
+inline F4 scaled_pow2_negative(I4 shift, I4 mantissa_bits) {
+  const I4 clamped = min(shift, I4{126, 126, 126, 126});
+  const I4 bits = ((I4{127, 127, 127, 127} - clamped) << 23) | mantissa_bits;
   F4 result;
   std::memcpy(&result, &bits, sizeof result);
   return result;

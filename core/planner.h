@@ -37,8 +37,8 @@ struct SweepBudget {
 
 struct SweepReport {
   std::uint32_t sweeps_run = 0;
-  float last_rise = 0.0f;  // largest relative rise of x in the last sweep
-  bool converged = false;
+  float last_rise = 0.0f;  // largest relative rise of x in the last sweep (until_converged only)
+  bool converged = false;  // until_converged only: the last sweep rose by <= tolerance
 };
 
 template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H,
@@ -142,21 +142,39 @@ class Planner {
   void update_map() {
     if (!map_dirty_) return;
     edt_.compute(flags_, dist_sq_);
+    // d < r  <=>  d^2 < ceil(r^2) for integer d^2.
     const double radius = params_.robot_radius_cells;
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
-      std::uint8_t f = static_cast<std::uint8_t>(flags_[i] & cell_flag::kObstacle);
-      if (!f && static_cast<double>(dist_sq_[i]) < radius * radius) f |= cell_flag::kGrown;
-      flags_[i] = f;
+    const std::uint64_t grown_below = static_cast<std::uint64_t>(std::ceil(radius * radius));
+    {
+      std::uint8_t* __restrict flags = flags_;
+      const DistSq* __restrict dist_sq = dist_sq_;
+      for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+        const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[i] & cell_flag::kObstacle);
+        const std::uint8_t grown = (!obstacle && dist_sq[i] < grown_below) ? cell_flag::kGrown : 0;
+        flags[i] = static_cast<std::uint8_t>(obstacle | grown);
+      }
     }
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
-      if (flags_[i] & cell_flag::kBlocked) continue;
-      for (int k = kOrthogonalCount; k < kNeighbourCount; ++k) {
-        const std::size_t diagonal = offset(i, k);
-        const std::size_t side_x = offset(i, k == 4 || k == 5 ? 0 : 1);
-        const std::size_t side_y = offset(i, k == 4 || k == 6 ? 2 : 3);
-        if (!((flags_[diagonal] | flags_[side_x] | flags_[side_y]) & cell_flag::kBlocked)) {
-          flags_[i] = static_cast<std::uint8_t>(flags_[i] | cell_flag::diagonal_bit(k));
-        }
+    // Diagonal legality: the diagonal cell and both cells beside the move
+    // are free (no corner cutting). Rows are copied as 0/1 "free" bytes so
+    // the loop reads and writes different arrays (and vectorises).
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    for (std::size_t y = 1; y <= static_cast<std::size_t>(H); ++y) {
+      for (int r = 0; r < 3; ++r) {
+        const std::uint8_t* __restrict source = flags_ + (y + static_cast<std::size_t>(r) - 1) * kStride;
+        std::uint8_t* __restrict target = free_rows_[r];
+        for (std::size_t x = 0; x < kStride; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
+      }
+      const std::uint8_t* __restrict n = free_rows_[0];
+      const std::uint8_t* __restrict c = free_rows_[1];
+      const std::uint8_t* __restrict s = free_rows_[2];
+      std::uint8_t* __restrict row = flags_ + y * kStride;
+      for (std::size_t x = 1; x <= static_cast<std::size_t>(W); ++x) {
+        const unsigned here = c[x];
+        const unsigned e = c[x + 1];
+        const unsigned w = c[x - 1];
+        const unsigned bits = (here & s[x] & e & s[x + 1]) | ((here & n[x] & e & n[x + 1]) << 1) |
+                              ((here & s[x] & w & s[x - 1]) << 2) | ((here & n[x] & w & n[x - 1]) << 3);
+        row[x] = static_cast<std::uint8_t>(row[x] | (bits << cell_flag::kDiagonalShift));
       }
     }
     map_dirty_ = false;
@@ -184,12 +202,16 @@ class Planner {
     SweepReport report;
     const std::uint32_t limit = budget.until_converged ? budget.max_sweeps : budget.sweeps;
     for (std::uint32_t s = 0; s < limit; ++s) {
-      report.last_rise = field_.sweep(cdt_.order(), cdt_.reachable_count(), flags_, dist_sq_);
       ++report.sweeps_run;
       ++field_sweeps_;
+      if (!budget.until_converged) {
+        field_.template sweep<false>(cdt_.order(), cdt_.reachable_count(), flags_, dist_sq_);
+        continue;
+      }
+      report.last_rise = field_.template sweep<true>(cdt_.order(), cdt_.reachable_count(), flags_, dist_sq_);
       if (report.last_rise <= budget.tolerance) {
         report.converged = true;
-        if (budget.until_converged) break;
+        break;
       }
     }
     last_report_ = report;
@@ -282,6 +304,7 @@ class Planner {
   }
 
   std::uint8_t flags_[Shape::kPaddedCells] = {};
+  std::uint8_t free_rows_[3][Shape::kStride] = {};  // scratch rows for update_map
   DistSq dist_sq_[Shape::kPaddedCells] = {};
   DistanceTransform<W, H> edt_;
   ConstrainedDistance<W, H> cdt_;

@@ -51,3 +51,22 @@ TEST_CASE("C-space growth blocks cells closer than the robot radius", "[core][ed
   CHECK(planner->blocked(Cell{0, 5}));     // d = 1 to the border
   CHECK_FALSE(planner->obstacle(Cell{10, 12}));
 }
+
+TEST_CASE("EDT is exact on open maps too (lower-envelope rows)", "[core][edt]") {
+  // Few obstacles: rows have large vertical distances, so the envelope
+  // path runs instead of the windowed search.
+  auto planner = std::make_unique<Planner<120, 90>>();
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    const auto map = posix::random_blocks_map(120, 90, 0.002 * seed, seed);
+    posix::load_obstacles(*planner, map);
+    planner->update_map();
+    const auto expected = test::brute_force_edt(map);
+    for (int y = 0; y < 90; ++y) {
+      for (int x = 0; x < 120; ++x) {
+        INFO("seed " << seed << " cell " << x << "," << y);
+        REQUIRE(planner->clearance(Cell{x, y}) * planner->clearance(Cell{x, y}) ==
+                Approx(expected[static_cast<std::size_t>(y) * 120 + x]).margin(1e-9));
+      }
+    }
+  }
+}
