@@ -5,6 +5,12 @@ add_library(safepath_posix STATIC
   output/png.cpp
   output/svg_scene.cpp
   baselines/astar.cpp
+  baselines/dstar_lite.cpp
+  explore/grid_sensor.cpp
+  explore/exploration.cpp
+  explore/explore_scene.cpp
+  cli/explore_command.cpp
+  cli/bench_explore.cpp
   cli/arguments.cpp
   cli/plan_options.cpp
   cli/plan_command.cpp
@@ -13,6 +19,7 @@ add_library(safepath_posix STATIC
 target_include_directories(safepath_posix PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(safepath_posix PUBLIC safepath_core)
 target_compile_options(safepath_posix PRIVATE ${SAFEPATH_WARNINGS})
+target_compile_definitions(safepath_posix PRIVATE SAFEPATH_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
 add_executable(safepath cli/main.cpp)
 target_link_libraries(safepath PRIVATE safepath_posix)

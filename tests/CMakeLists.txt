@@ -1,6 +1,5 @@
 
 add_executable(safepath_tests
-  test_main.cpp
   core/test_ext_float.cpp
   core/test_distance_transform.cpp
   core/test_cdt.cpp
@@ -10,15 +9,16 @@ add_executable(safepath_tests
   core/test_movingai.cpp
   core/test_online.cpp
   port_posix/test_grid_map.cpp
+  port_posix/test_exploration.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
-target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2)
+target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2WithMain)
 target_compile_options(safepath_tests PRIVATE ${SAFEPATH_WARNINGS})
 catch_discover_tests(safepath_tests)
 
 # Global operator new / malloc are replaced here, so this test has its own binary.
-add_executable(safepath_allocation_tests test_main.cpp core/test_allocation.cpp)
-target_link_libraries(safepath_allocation_tests PRIVATE safepath_posix Catch2::Catch2)
+add_executable(safepath_allocation_tests core/test_allocation.cpp)
+target_link_libraries(safepath_allocation_tests PRIVATE safepath_posix Catch2::Catch2WithMain)
 target_compile_options(safepath_allocation_tests PRIVATE ${SAFEPATH_WARNINGS})
 catch_discover_tests(safepath_allocation_tests)
 
@@ -48,4 +48,13 @@ safepath_cli_case(oversized_map 2 stderr "largest compiled planner capacity is 1
 safepath_cli_case(pgm_map 0 stdout "\"status\":\"ok\"" plan --map ${CLI_DATA}/room.pgm --start 1,1 --goal 6,4 --json)
 safepath_cli_case(unknown_command 2 stderr "unknown command 'fly'" fly)
 safepath_cli_case(bench_help 0 stdout "usage: safepath bench" bench --help)
+safepath_cli_case(explore_ok 0 stdout "\"status\":\"reached\"" explore --map ${OFFICE} --start 5,5 --goal 94,94 --json)
+safepath_cli_case(explore_round_trip 0 stdout "leg 3: (5,5) -> (94,94) reached" explore --map ${OFFICE} --start 5,5 --goal 94,94 --round-trip 3)
+safepath_cli_case(explore_unreachable 1 stdout "\"status\":\"unreachable\"" explore --map ${CLI_DATA}/split.map --start 1,1 --goal 8,1 --json)
+safepath_cli_case(explore_step_limit 1 stdout "\"status\":\"step_limit\"" explore --map ${OFFICE} --start 5,5 --goal 94,94 --max-decisions 20 --json)
+safepath_cli_case(explore_goal_blocked 1 stdout "\"status\":\"goal_blocked\"" explore --map ${OFFICE} --start 5,5 --goal 0,0 --json)
+safepath_cli_case(explore_bad_sense 2 stderr "--sense needs 'los' or 'disc'" explore --map ${OFFICE} --start 5,5 --goal 94,94 --sense radar)
+safepath_cli_case(explore_paper_params 2 stderr "strictly greater than 2*m*d" explore --map ${OFFICE} --start 5,5 --goal 94,94 --A 8)
+safepath_cli_case(explore_help 0 stdout "usage: safepath explore" explore --help)
+add_test(NAME cli.explore_outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_explore_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})
 add_test(NAME cli.outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})

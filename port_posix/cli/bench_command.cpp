@@ -107,6 +107,7 @@ BenchResult bench_on(P& planner, const BenchCase& c, const HnnParams& params, in
 void print_bench_help(std::FILE* out) {
   std::fprintf(out,
                "usage: safepath bench [--map FILE --start X,Y --goal X,Y] [--repeat N] [--json] [HNN options]\n"
+               "       safepath bench --explore [--quick] [--json]\n"
                "\n"
                "Without --map runs the fixed suite: a 500x500 map of random obstacles and a\n"
                "100x100 office-like map, default parameters (A=32, m=1, ks=5, Dsafe=5).\n"
@@ -116,6 +117,10 @@ void print_bench_help(std::FILE* out) {
                "\n"
                "%s"
                "  --repeat N         repetitions per measurement (default 21)\n"
+               "  --explore          on-line runs (radius 10, line of sight, 2 sweeps) on fixed 100x100\n"
+               "                     worlds and one 500x500 world: HNN with ks=5, HNN with ks=0 and D* Lite,\n"
+               "                     per-decision replan median/max and travelled length\n"
+               "  --quick            with --explore: skip the 500x500 world\n"
                "  --json             one JSON object per case on stdout\n"
                "  -h, --help         this text\n",
                hnn_options_help());
@@ -127,12 +132,10 @@ int run_bench_command(int argc, char** argv) {
   Arguments args(argc, argv, 2);
   HnnParams params;
   MapLoadOptions map_options;
-  std::string map_path;
-  Cell start{-1, -1};
-  Cell goal{-1, -1};
-  bool have_start = false;
-  bool have_goal = false;
+  MapQuery query;
   bool json = false;
+  bool explore = false;
+  bool quick = false;
   unsigned long repetitions = 21;
   while (!args.empty() && args.error().empty()) {
     const std::string option = args.next();
@@ -142,26 +145,34 @@ int run_bench_command(int argc, char** argv) {
       return kExitOk;
     }
     if (parse_hnn_option(option, args, params, map_options)) continue;
-    if (option == "--map") {
-      args.value_of(option, map_path);
-    } else if (option == "--start" || option == "--goal") {
-      if (!args.value_of(option, value)) break;
-      if (!parse_cell(value, option == "--start" ? start : goal)) args.fail(option + " needs X,Y integers");
-      (option == "--start" ? have_start : have_goal) = true;
-    } else if (option == "--repeat") {
+    if (parse_query_option(option, args, query)) continue;
+    if (option == "--repeat") {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, repetitions) || repetitions < 1 || repetitions > 10000) args.fail("--repeat needs 1..10000");
     } else if (option == "--json") {
       json = true;
+    } else if (option == "--explore") {
+      explore = true;
+    } else if (option == "--quick") {
+      quick = true;
     } else {
       args.fail("unknown option '" + option + "'");
     }
   }
-  if (args.error().empty() && !map_path.empty() && (!have_start || !have_goal)) args.fail("--map needs --start and --goal");
-  if (args.error().empty() && map_path.empty() && (have_start || have_goal)) args.fail("--start/--goal need --map");
+  if (args.error().empty() && !query.map_path.empty() && (!query.have_start || !query.have_goal)) {
+    args.fail("--map needs --start and --goal");
+  }
+  if (args.error().empty() && query.map_path.empty() && (query.have_start || query.have_goal)) args.fail("--start/--goal need --map");
   if (!args.error().empty()) {
     std::fprintf(stderr, "safepath bench: %s (see 'safepath bench --help')\n", args.error().c_str());
     return kExitUsage;
+  }
+  if (explore) {
+    if (!query.map_path.empty()) {
+      std::fprintf(stderr, "safepath bench: --explore runs its fixed worlds; it takes no --map\n");
+      return kExitUsage;
+    }
+    return run_bench_explore(json, !quick);
   }
   const ParamCheck check = check_params(params, 32.0, 1024.0 * 1024.0);
   if (check != ParamCheck::ok) {
@@ -169,14 +180,14 @@ int run_bench_command(int argc, char** argv) {
     return kExitUsage;
   }
   std::vector<BenchCase> cases;
-  if (!map_path.empty()) {
+  if (!query.map_path.empty()) {
     map_options.max_width = map_options.max_height = kLargestCapacity;
-    const MapLoadResult loaded = load_map_file(map_path, map_options);
+    const MapLoadResult loaded = load_map_file(query.map_path, map_options);
     if (!loaded.ok) {
       std::fprintf(stderr, "safepath bench: %s\n", loaded.error.c_str());
       return kExitUsage;
     }
-    cases.push_back({map_path, loaded.map, start, goal});
+    cases.push_back({query.map_path, loaded.map, query.start, query.goal});
   } else {
     GridMap random = random_blocks_map(500, 500, 0.20, 1);
     cases.push_back({"random500", random, nearest_free(random, 2, 2), nearest_free(random, 497, 497)});

@@ -9,5 +9,7 @@ constexpr int kExitUsage = 2;   // bad usage, parameters or input file
 
 int run_plan_command(int argc, char** argv);
 int run_bench_command(int argc, char** argv);
+int run_explore_command(int argc, char** argv);
+int run_bench_explore(bool json, bool include_large);
 
 }  // namespace safepath::posix

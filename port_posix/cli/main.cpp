@@ -15,7 +15,8 @@ void print_help(std::FILE* out) {
                "\n"
                "commands:\n"
                "  plan    plan a safe path on a map file (MovingAI .map or PGM)\n"
-               "  bench   benchmark full replans and sweeps against a textbook A*\n"
+               "  explore on-line planning in an unknown world (the paper's Section VI.2)\n"
+               "  bench   benchmark replans against A* (and, with --explore, D* Lite)\n"
                "\n"
                "Run 'safepath <command> --help' for the options of a command.\n");
 }
@@ -36,6 +37,7 @@ int main(int argc, char** argv) {
     }
     if (std::strcmp(command, "plan") == 0) return run_plan_command(argc, argv);
     if (std::strcmp(command, "bench") == 0) return run_bench_command(argc, argv);
+    if (std::strcmp(command, "explore") == 0) return run_explore_command(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "safepath %s: internal error: %s\n", command, e.what());
     return kExitUsage;

@@ -18,11 +18,7 @@ namespace safepath::posix {
 namespace {
 
 struct PlanOptions {
-  std::string map_path;
-  Cell start{-1, -1};
-  Cell goal{-1, -1};
-  bool have_start = false;
-  bool have_goal = false;
+  MapQuery query;
   HnnParams params;
   MapLoadOptions map_options;
   SweepBudget budget;
@@ -70,14 +66,8 @@ int parse_plan_options(int argc, char** argv, PlanOptions& o) {
       return kExitOk;
     }
     if (parse_hnn_option(option, args, o.params, o.map_options)) continue;
-    if (option == "--map") {
-      args.value_of(option, o.map_path);
-    } else if (option == "--start" || option == "--goal") {
-      if (!args.value_of(option, value)) break;
-      Cell& cell = option == "--start" ? o.start : o.goal;
-      if (!parse_cell(value, cell)) args.fail(option + " needs X,Y integers, got '" + value + "'");
-      (option == "--start" ? o.have_start : o.have_goal) = true;
-    } else if (option == "--sweeps") {
+    if (parse_query_option(option, args, o.query)) continue;
+    if (option == "--sweeps") {
       unsigned long n = 0;
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 1000000) args.fail("--sweeps needs an integer from 1 to 1000000");
@@ -95,9 +85,8 @@ int parse_plan_options(int argc, char** argv, PlanOptions& o) {
     }
   }
   if (!args.error().empty()) return usage_error(args.error());
-  if (o.map_path.empty()) return usage_error("--map is required");
-  if (!o.have_start) return usage_error("--start is required");
-  if (!o.have_goal) return usage_error("--goal is required");
+  const std::string missing = missing_query_part(o.query);
+  if (!missing.empty()) return usage_error(missing);
   return -1;
 }
 
@@ -114,7 +103,7 @@ int plan_on(P& planner, const GridMap& map, const PlanOptions& o) {
     }
     return kExitUsage;
   }
-  const TimedPlan result = timed_plan(planner, o.start, o.goal, o.budget);
+  const TimedPlan result = timed_plan(planner, o.query.start, o.query.goal, o.budget);
   const bool found = result.status == PlanStatus::ok;
   if (o.json) {
     JsonWriter json;
@@ -163,7 +152,7 @@ int plan_on(P& planner, const GridMap& map, const PlanOptions& o) {
   std::string error;
   if (!o.svg_path.empty()) {
     std::ofstream svg(o.svg_path, std::ios::binary);
-    svg << render_svg(field_scene(planner, o.start, o.goal, "safepath plan: " + o.map_path));
+    svg << render_svg(field_scene(planner, o.query.start, o.query.goal, "safepath plan: " + o.query.map_path));
     if (!svg) {
       std::fprintf(stderr, "safepath plan: cannot write SVG file '%s'\n", o.svg_path.c_str());
       return kExitUsage;
@@ -188,7 +177,7 @@ int run_plan_command(int argc, char** argv) {
   if (parsed >= 0) return parsed;
   o.map_options.max_width = kLargestCapacity;
   o.map_options.max_height = kLargestCapacity;
-  const MapLoadResult loaded = load_map_file(o.map_path, o.map_options);
+  const MapLoadResult loaded = load_map_file(o.query.map_path, o.map_options);
   if (!loaded.ok) {
     std::fprintf(stderr, "safepath plan: %s\n", loaded.error.c_str());
     return kExitUsage;

@@ -21,6 +21,27 @@ bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& par
   return true;
 }
 
+bool parse_query_option(const std::string& option, Arguments& args, MapQuery& query) {
+  if (option == "--map") {
+    args.value_of(option, query.map_path);
+    return true;
+  }
+  if (option != "--start" && option != "--goal") return false;
+  const bool is_start = option == "--start";
+  std::string value;
+  if (!args.value_of(option, value)) return true;
+  if (!parse_cell(value, is_start ? query.start : query.goal)) args.fail(option + " needs X,Y integers, got '" + value + "'");
+  (is_start ? query.have_start : query.have_goal) = true;
+  return true;
+}
+
+std::string missing_query_part(const MapQuery& query) {
+  if (query.map_path.empty()) return "--map is required";
+  if (!query.have_start) return "--start is required";
+  if (!query.have_goal) return "--goal is required";
+  return {};
+}
+
 const char* hnn_options_help() {
   return "  --A a              negative feedback gain (default 32; must exceed 8*m)\n"
          "  --m m              lateral gain (default 1)\n"

@@ -10,6 +10,20 @@
 
 namespace safepath::posix {
 
+// --map FILE --start X,Y --goal X,Y, as every map subcommand takes them.
+struct MapQuery {
+  std::string map_path;
+  Cell start{-1, -1};
+  Cell goal{-1, -1};
+  bool have_start = false;
+  bool have_goal = false;
+};
+
+// Consumes --map, --start or --goal if `option` is one; true when it was.
+bool parse_query_option(const std::string& option, Arguments& args, MapQuery& query);
+// The first missing piece of a query ("--map is required"), or empty.
+std::string missing_query_part(const MapQuery& query);
+
 // Consumes one HNN or map option if `option` is one (--A --m --I --ks --dsafe
 // --robot-radius --pgm-threshold); true when it was.
 bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& params, MapLoadOptions& map_options);

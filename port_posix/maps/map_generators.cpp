@@ -119,6 +119,58 @@ GridMap rooms_map(int width, int height, int room_size, int door_width, std::uin
   return map;
 }
 
+GridMap u_traps_map(int width, int height, int count, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  for (int i = 0; i < count; ++i) {
+    const int w = 5 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, width / 3)));
+    const int h = 5 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, height / 3)));
+    const int x0 = static_cast<int>(rng() % static_cast<unsigned>(width));
+    const int y0 = static_cast<int>(rng() % static_cast<unsigned>(height));
+    const int open_side = static_cast<int>(rng() % 4);  // 0 top, 1 bottom, 2 left, 3 right
+    for (int x = x0; x < x0 + w; ++x) {
+      if (open_side != 0) set(map, x, y0, 1);
+      if (open_side != 1) set(map, x, y0 + h - 1, 1);
+    }
+    for (int y = y0; y < y0 + h; ++y) {
+      if (open_side != 2) set(map, x0, y, 1);
+      if (open_side != 3) set(map, x0 + w - 1, y, 1);
+    }
+  }
+  return map;
+}
+
+GridMap spiral_map(int width, int height, int gap, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  const int pitch = gap + 1;
+  // Walls on concentric square rings, each ring opened at a corner that
+  // rotates, so the way in winds round the centre.
+  int ring = 0;
+  for (int inset = pitch; 2 * inset < std::min(width, height) - pitch; inset += pitch, ++ring) {
+    const int x0 = inset, y0 = inset, x1 = width - 1 - inset, y1 = height - 1 - inset;
+    for (int x = x0; x <= x1; ++x) {
+      set(map, x, y0, 1);
+      set(map, x, y1, 1);
+    }
+    for (int y = y0; y <= y1; ++y) {
+      set(map, x0, y, 1);
+      set(map, x1, y, 1);
+    }
+    const int corner = (ring + static_cast<int>(seed % 4)) % 4;
+    for (int t = 1; t <= gap; ++t) {
+      switch (corner) {
+        case 0: set(map, x0 + t, y0, 0); break;
+        case 1: set(map, x1, y0 + t, 0); break;
+        case 2: set(map, x1 - t, y1, 0); break;
+        default: set(map, x0, y1 - t, 0); break;
+      }
+    }
+  }
+  (void)rng;
+  return map;
+}
+
 Cell nearest_free(const GridMap& map, int x, int y) {
   const int limit = std::max(map.width, map.height);
   for (int r = 0; r <= limit; ++r) {

@@ -17,6 +17,12 @@ GridMap maze_map(int width, int height, int corridor, std::uint32_t seed);
 // A grid of rooms joined by doors, like an office floor.
 GridMap rooms_map(int width, int height, int room_size, int door_width, std::uint32_t seed);
 
+// U-shaped walls (cups) of random size and orientation: the dead ends a
+// potential-field planner falls into.
+GridMap u_traps_map(int width, int height, int count, std::uint32_t seed);
+// A square spiral wall with 1-wide gap between turns, opening at one side.
+GridMap spiral_map(int width, int height, int gap, std::uint32_t seed);
+
 // Nearest free cell to (x, y) by Chebyshev rings; (-1, -1) if none.
 Cell nearest_free(const GridMap& map, int x, int y);
 

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <new>
 
+#include "core/grid_explorer.h"
 #include "core/planner.h"
 #include "port_posix/maps/map_generators.h"
 
@@ -92,4 +93,41 @@ TEST_CASE("The allocation counter itself counts", "[core][allocation]") {
   g_counting = false;
   delete p;
   CHECK(g_allocations.load() >= 1);
+}
+
+namespace {
+safepath::GridExplorer<100, 100> g_explorer;  // the robot's memory, static
+}
+
+TEST_CASE("On-line decisions (observe, re-plan, step) allocate nothing", "[core][allocation][explore]") {
+  using namespace safepath;
+  const auto world = posix::rooms_map(100, 100, 19, 3, 7);
+  g_explorer.reset(100, 100);
+  Cell position = posix::nearest_free(world, 2, 2);
+  const Cell goal = posix::nearest_free(world, 97, 97);
+  // The sensor's readings are prepared outside the counted window, as a
+  // HAL driver would fill a static buffer.
+  static CellObservation readings[441];
+  long allocations = 0;
+  int decisions = 0;
+  while (position != goal && decisions < 2000) {
+    std::size_t n = 0;
+    for (int dy = -10; dy <= 10; ++dy)
+      for (int dx = -10; dx <= 10; ++dx) {
+        const Cell c{position.x + dx, position.y + dy};
+        if (c.x >= 0 && c.y >= 0 && c.x < 100 && c.y < 100 && dx * dx + dy * dy <= 100) readings[n++] = {c, world.is_blocked(c.x, c.y)};
+      }
+    g_allocations = 0;
+    g_counting = true;
+    g_explorer.observe(readings, n);
+    const Decision d = g_explorer.decide(position, goal);
+    g_counting = false;
+    allocations += g_allocations.load();
+    REQUIRE(d.status == PlanStatus::ok);
+    position = d.next;
+    ++decisions;
+  }
+  CHECK(position == goal);
+  CHECK(decisions > 100);
+  CHECK(allocations == 0);
 }
