@@ -19,12 +19,20 @@ class ConstrainedDistance {
   static constexpr Index kUnreached = Shape::kNoIndex;
   static constexpr Index kWall = static_cast<Index>(Shape::kNoIndex - 1);  // blocked: never enters the search
 
+  ConstrainedDistance() {
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) class_[i] = kWall;
+  }
+
   // flags: padded cell flags; cells with any cell_flag::kBlocked bit are walls.
-  // Returns the number of reachable cells (0 if the target itself is blocked).
-  std::size_t compute(const std::uint8_t* flags, Index target) {
+  // Only the top-left `columns` x `rows` of the padded grid are searched (a
+  // smaller map is walled in at its own edge). Returns the number of
+  // reachable cells (0 if the target itself is blocked).
+  std::size_t compute(const std::uint8_t* flags, Index target, std::size_t columns = Shape::kStride,
+                      std::size_t rows = H + 2) {
     // Walls are marked in class_ itself so the search tests one array.
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
-      class_[i] = (flags[i] & cell_flag::kBlocked) ? kWall : kUnreached;
+    for (std::size_t y = 0; y < rows; ++y) {
+      const std::size_t row = y * static_cast<std::size_t>(Shape::kStride);
+      for (std::size_t i = row; i < row + columns; ++i) class_[i] = (flags[i] & cell_flag::kBlocked) ? kWall : kUnreached;
     }
     order_count_ = 0;
     max_class_ = 0;

@@ -29,27 +29,33 @@ class DistanceTransform {
   using DistSq = typename DistanceTransformTraits<W, H>::DistSq;
 
   // flags: padded cell flags (cell_flag::kObstacle marks obstacles, the
-  // border included). dist_sq: padded output, 0 on obstacles.
-  void compute(const std::uint8_t* flags, DistSq* dist_sq) {
+  // border included). dist_sq: padded output, 0 on obstacles. Only the
+  // top-left `columns` x `rows` of the padded grid are transformed: a map
+  // smaller than W x H is walled in by obstacle cells at its own edge, so
+  // nothing beyond can be nearer (defaults: the whole grid).
+  void compute(const std::uint8_t* flags, DistSq* dist_sq, std::int32_t columns = Shape::kStride,
+               std::int32_t rows = H + 2) {
     constexpr std::int32_t kStride = Shape::kStride;
-    constexpr std::int32_t kRows = H + 2;
+    const std::int32_t kRows = rows;
+    // A local copy: stores through dist_sq could alias a member.
+    const std::int32_t kColumns = columns;
     // Phase 1: vertical distance g to the nearest obstacle in the column,
     // done row by row so memory is walked in order (and vectorises).
-    for (std::int32_t x = 0; x < kStride; ++x) {
+    for (std::int32_t x = 0; x < kColumns; ++x) {
       dist_sq[x] = (flags[x] & cell_flag::kObstacle) ? 0 : static_cast<DistSq>(kRows);
     }
     for (std::int32_t y = 1; y < kRows; ++y) {
       const std::uint8_t* __restrict row_flags = flags + static_cast<std::size_t>(y) * kStride;
       const DistSq* __restrict up = dist_sq + static_cast<std::size_t>(y - 1) * kStride;
       DistSq* __restrict row = dist_sq + static_cast<std::size_t>(y) * kStride;
-      for (std::int32_t x = 0; x < kStride; ++x) {
+      for (std::int32_t x = 0; x < kColumns; ++x) {
         row[x] = (row_flags[x] & cell_flag::kObstacle) ? DistSq{0} : static_cast<DistSq>(up[x] + 1u);
       }
     }
     for (std::int32_t y = kRows - 2; y >= 0; --y) {
       const DistSq* __restrict down = dist_sq + static_cast<std::size_t>(y + 1) * kStride;
       DistSq* __restrict row = dist_sq + static_cast<std::size_t>(y) * kStride;
-      for (std::int32_t x = 0; x < kStride; ++x) {
+      for (std::int32_t x = 0; x < kColumns; ++x) {
         const DistSq below = static_cast<DistSq>(down[x] + 1u);
         row[x] = below < row[x] ? below : row[x];
       }
@@ -58,14 +64,14 @@ class DistanceTransform {
     for (std::int32_t y = 0; y < kRows; ++y) {
       DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
       std::int64_t column_sum = 0;
-      for (std::int32_t x = 0; x < kStride; ++x) {
+      for (std::int32_t x = 0; x < kColumns; ++x) {
         column_distance_[x] = static_cast<std::int32_t>(row[x]);
         column_sum += column_distance_[x];
       }
-      if (column_sum <= kWindowBudget * kStride) {
-        row_by_window(row);
+      if (column_sum <= kWindowBudget * kColumns) {
+        row_by_window(row, kColumns);
       } else {
-        row_by_envelope(row);
+        row_by_envelope(row, kColumns);
       }
     }
   }
@@ -78,11 +84,11 @@ class DistanceTransform {
 
   // Only x' with |x - x'| < g(x) can beat g(x)^2, and the border columns
   // (g = 0) bound the search at the row ends.
-  void row_by_window(DistSq* row) {
-    for (std::int32_t x = 0; x < Shape::kStride; ++x) column_square_[x] = column_distance_[x] * column_distance_[x];
-    for (std::int32_t x = 0; x < Shape::kStride; ++x) {
+  void row_by_window(DistSq* row, const std::int32_t columns) {
+    for (std::int32_t x = 0; x < columns; ++x) column_square_[x] = column_distance_[x] * column_distance_[x];
+    for (std::int32_t x = 0; x < columns; ++x) {
       std::int32_t best = column_square_[x];
-      const std::int32_t reach = x < Shape::kStride - 1 - x ? x : Shape::kStride - 1 - x;
+      const std::int32_t reach = x < columns - 1 - x ? x : columns - 1 - x;
       const std::int32_t limit = column_distance_[x] < reach ? column_distance_[x] : reach;
       for (std::int32_t d = 1; d <= limit && d * d < best; ++d) {
         const std::int32_t left = d * d + column_square_[x - d];
@@ -95,8 +101,8 @@ class DistanceTransform {
   }
 
   // Meijster's lower envelope of the parabolas (x - i)^2 + g(i)^2.
-  void row_by_envelope(DistSq* row) {
-    constexpr std::int32_t kStride = Shape::kStride;
+  void row_by_envelope(DistSq* row, const std::int32_t columns) {
+    const std::int32_t kStride = columns;
     std::int32_t q = 0;
     envelope_site_[0] = 0;
     envelope_start_[0] = 0;

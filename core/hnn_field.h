@@ -9,8 +9,11 @@
 // Started from x = 0 every sweep only raises x (a sub-solution stays one),
 // so after each complete sweep every reached non-target cell has a
 // neighbour with a strictly larger weighted output w0_ij * x_j: steepest
-// ascent cannot meet a local maximum (DESIGN.md, "No local maxima"). The
-// update keeps max(old, new) so that float rounding can never lower x.
+// ascent cannot meet a local maximum (DESIGN.md, "No local maxima"). In
+// float an update can come out a few ulps (about 1e-6 relative) below the
+// exact value; the margin b <= 1 - 1e-4 that check_params enforces absorbs
+// that, so x_i < max_j w0_ij x_j holds all the same. (The convergence
+// sweeps, which measure each rise, keep max(old, new).)
 #pragma once
 
 #include <cmath>
@@ -50,10 +53,15 @@ class HnnField {
     }
   }
 
-  void reset() {
-    for (std::size_t i = 0; i < Shape::kPaddedCells + 1; ++i) {
-      mantissa_[i] = 0.0f;
-      exponent_[i] = ExtFloat::kZeroExponent;
+  // x = 0 on the top-left `columns` x `rows` of the padded grid (cells
+  // beyond a smaller map are never written, so they stay 0).
+  void reset(std::size_t columns = Shape::kStride, std::size_t rows = H + 2) {
+    for (std::size_t y = 0; y < rows; ++y) {
+      const std::size_t row = y * static_cast<std::size_t>(Shape::kStride);
+      for (std::size_t i = row; i < row + columns; ++i) {
+        mantissa_[i] = 0.0f;
+        exponent_[i] = ExtFloat::kZeroExponent;
+      }
     }
   }
 
@@ -91,12 +99,13 @@ class HnnField {
       const float sum = lanes::horizontal_sum(terms);
       const ExtFloat& coefficient = coefficient_[coefficient_slot(dist_sq[i])];
       const ExtFloat updated = ext_normalise(sum * coefficient.mantissa, top + coefficient.exponent);
-      const ExtFloat old{mantissa_[i], exponent_[i]};
-      if (ext_less(old, updated)) {
-        if (TrackRise) max_rise = track_rise(max_rise, old, updated);
-        mantissa_[i] = updated.mantissa;
-        exponent_[i] = updated.exponent;
+      if (TrackRise) {
+        const ExtFloat old{mantissa_[i], exponent_[i]};
+        if (!ext_less(old, updated)) continue;
+        max_rise = track_rise(max_rise, old, updated);
       }
+      mantissa_[i] = updated.mantissa;
+      exponent_[i] = updated.exponent;
     }
     return max_rise;
   }

@@ -84,7 +84,9 @@ class Planner {
     for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
       const Cell c = Shape::cell(i);
       flags_[i] = (Shape::is_border(i) || c.x >= width_ || c.y >= height_) ? cell_flag::kObstacle : 0;
+      dist_sq_[i] = 0;
     }
+    field_.reset();  // the whole grid: later resets cover only the active map
     map_dirty_ = true;
     field_stale_ = true;
     return true;
@@ -141,34 +143,39 @@ class Planner {
   // EDT and C-space growth, only when the map changed since the last call.
   void update_map() {
     if (!map_dirty_) return;
-    edt_.compute(flags_, dist_sq_);
+    edt_.compute(flags_, dist_sq_, active_columns(), active_rows());
     // d < r  <=>  d^2 < ceil(r^2) for integer d^2.
     const double radius = params_.robot_radius_cells;
     const std::uint64_t grown_below = static_cast<std::uint64_t>(std::ceil(radius * radius));
-    {
-      std::uint8_t* __restrict flags = flags_;
-      const DistSq* __restrict dist_sq = dist_sq_;
-      for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
-        const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[i] & cell_flag::kObstacle);
-        const std::uint8_t grown = (!obstacle && dist_sq[i] < grown_below) ? cell_flag::kGrown : 0;
-        flags[i] = static_cast<std::uint8_t>(obstacle | grown);
+    // Locals, not members, bound the loops: byte stores may alias members.
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    const std::size_t columns = static_cast<std::size_t>(active_columns());
+    const std::size_t rows = static_cast<std::size_t>(active_rows());
+    const std::size_t width = static_cast<std::size_t>(width_);
+    const std::size_t height = static_cast<std::size_t>(height_);
+    for (std::size_t y = 0; y < rows; ++y) {
+      std::uint8_t* __restrict flags = flags_ + y * kStride;
+      const DistSq* __restrict dist_sq = dist_sq_ + y * kStride;
+      for (std::size_t x = 0; x < columns; ++x) {
+        const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[x] & cell_flag::kObstacle);
+        const std::uint8_t grown = (!obstacle && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
+        flags[x] = static_cast<std::uint8_t>(obstacle | grown);
       }
     }
     // Diagonal legality: the diagonal cell and both cells beside the move
     // are free (no corner cutting). Rows are copied as 0/1 "free" bytes so
     // the loop reads and writes different arrays (and vectorises).
-    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
-    for (std::size_t y = 1; y <= static_cast<std::size_t>(H); ++y) {
+    for (std::size_t y = 1; y <= height; ++y) {
       for (int r = 0; r < 3; ++r) {
         const std::uint8_t* __restrict source = flags_ + (y + static_cast<std::size_t>(r) - 1) * kStride;
         std::uint8_t* __restrict target = free_rows_[r];
-        for (std::size_t x = 0; x < kStride; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
+        for (std::size_t x = 0; x < columns; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
       }
       const std::uint8_t* __restrict n = free_rows_[0];
       const std::uint8_t* __restrict c = free_rows_[1];
       const std::uint8_t* __restrict s = free_rows_[2];
       std::uint8_t* __restrict row = flags_ + y * kStride;
-      for (std::size_t x = 1; x <= static_cast<std::size_t>(W); ++x) {
+      for (std::size_t x = 1; x <= width; ++x) {
         const unsigned here = c[x];
         const unsigned e = c[x + 1];
         const unsigned w = c[x - 1];
@@ -186,12 +193,12 @@ class Planner {
     const Index goal_index = Shape::index(goal);
     if (goal_index != goal_index_) field_stale_ = true;
     if (order_stale_ || goal_index != goal_index_) {
-      cdt_.compute(flags_, goal_index);
+      cdt_.compute(flags_, goal_index, static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()));
       goal_index_ = goal_index;
       order_stale_ = false;
     }
     if (field_stale_) {
-      field_.reset();
+      field_.reset(static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()));
       field_sweeps_ = 0;
       field_stale_ = false;
     }
@@ -277,6 +284,10 @@ class Planner {
   }
 
  private:
+  // The map and its wall ring within the padded grid.
+  std::int32_t active_columns() const { return width_ + 2; }
+  std::int32_t active_rows() const { return height_ + 2; }
+
   static std::size_t offset(std::size_t i, int direction) {
     return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + Shape::kOffset[direction]);
   }
