@@ -18,3 +18,29 @@ int safepath_freestanding_check() {
   const auto status = g_planner.plan({0, 0}, {15, 11}, safepath::SweepBudget{});
   return static_cast<int>(status);
 }
+
+#include "hal/clock.h"
+#include "hal/drive.h"
+#include "hal/p2os/client.h"
+#include "hal/p2os/commands.h"
+#include "hal/p2os/packet.h"
+#include "hal/p2os/robot_params.h"
+#include "hal/p2os/sip.h"
+#include "hal/serial_port.h"
+#include "hal/sonar.h"
+
+namespace {
+class NullPort final : public safepath::hal::SerialPort {
+ public:
+  safepath::hal::SerialResult read(std::uint8_t*, std::size_t) override { return {}; }
+  safepath::hal::SerialResult write(const std::uint8_t*, std::size_t size) override { return {safepath::hal::SerialStatus::ok, size}; }
+};
+NullPort g_port;
+safepath::hal::p2os::P2osClient g_client(g_port, safepath::hal::p2os::kP2dx);
+}  // namespace
+
+int safepath_freestanding_client_check() {
+  g_client.connect(0);
+  g_client.tick(1000);
+  return static_cast<int>(g_client.link_state());
+}

@@ -1,0 +1,316 @@
+// A portable, allocation-free P2OS client: the robot's sonar and drive over
+// any serial port. Call tick() from the control loop (every 100 ms or more
+// often): it reads and parses bytes, runs the SYNC0/1/2 handshake with
+// time-outs and retries, opens the robot, enables the motors and sonar,
+// keeps the link alive and watches it.
+// Facts: shared/research/p2os-protocol.md, sections 2-9.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "hal/drive.h"
+#include "hal/p2os/commands.h"
+#include "hal/p2os/packet.h"
+#include "hal/p2os/robot_params.h"
+#include "hal/p2os/sip.h"
+#include "hal/serial_port.h"
+#include "hal/sonar.h"
+
+namespace safepath::hal::p2os {
+
+enum class LinkState : unsigned char {
+  disconnected,  // not started, or closed
+  syncing,       // SYNC0/1/2 handshake in progress
+  opening,       // OPEN sent, waiting for the first SIP
+  connected,     // SIPs arriving
+  link_lost,     // no SIP for kLinkTimeoutUs; stop is commanded when they return
+};
+
+constexpr const char* to_string(LinkState s) {
+  switch (s) {
+    case LinkState::disconnected: return "disconnected";
+    case LinkState::syncing: return "syncing";
+    case LinkState::opening: return "opening";
+    case LinkState::connected: return "connected";
+    case LinkState::link_lost: return "link_lost";
+  }
+  return "unknown";
+}
+
+class P2osClient final : public Sonar, public Drive {
+ public:
+  static constexpr std::uint64_t kReplyTimeoutUs = 1000000;  // per SYNC step, as ARIA
+  static constexpr std::uint64_t kLinkTimeoutUs = 500000;    // no SIP this long: link lost
+  static constexpr std::uint64_t kKeepAliveUs = 400000;      // resend commands or PULSE (robot watchdog: 2 s)
+  static constexpr std::size_t kReadingCapacity = 64;
+
+  P2osClient(SerialPort& port, const RobotParams& params) : port_(port), params_(params) {}
+
+  // Starts (or restarts) the handshake.
+  void connect(std::uint64_t now_us) {
+    state_ = LinkState::syncing;
+    sync_step_ = 0;
+    attempts_ = 0;
+    send_sync(now_us);
+  }
+  // ENABLE 0 then CLOSE, as ARIA disconnects.
+  void close(std::uint64_t now_us) {
+    if (state_ == LinkState::disconnected) return;
+    send_int(command::kEnable, 0, now_us);
+    send_int(command::kClose, 1, now_us);
+    state_ = LinkState::disconnected;
+  }
+
+  // One loop iteration of I/O at now_us.
+  void tick(std::uint64_t now_us) {
+    now_us_ = now_us;
+    receive(now_us);
+    switch (state_) {
+      case LinkState::disconnected: break;
+      case LinkState::syncing:
+      case LinkState::opening:
+        if (now_us > step_deadline_us_) retry(now_us);
+        break;
+      case LinkState::connected:
+        if (now_us > last_sip_us_ + kLinkTimeoutUs) {
+          state_ = LinkState::link_lost;
+          ++link_losses_;
+        }
+        send_motion(now_us);
+        break;
+      case LinkState::link_lost:
+        if (now_us > last_sent_us_ + kKeepAliveUs) send_bare(command::kPulse, now_us);
+        break;
+    }
+  }
+
+  LinkState link_state() const { return state_; }
+  std::uint32_t link_losses() const { return link_losses_; }
+  std::uint32_t handshake_failures() const { return handshake_failures_; }
+  std::uint32_t bad_packets() const { return parser_.bad_checksums() + parser_.bad_counts(); }
+  const char* robot_subclass() const { return subclass_; }
+
+  // Resets the robot's odometry to (0, 0, 0) (SETO); our pose follows.
+  void reset_odometry(std::uint64_t now_us) {
+    send_bare(command::kSetO, now_us);
+    odometry_.reset();
+  }
+  // Emergency stop that overrides deceleration.
+  void emergency_stop(std::uint64_t now_us) {
+    send_int(command::kEStop, 1, now_us);
+    wanted_translation_ = wanted_rotation_ = 0;
+  }
+  // Sets each wheel directly (VEL2, in Vel2Divisor units of mm/s).
+  DriveStatus set_wheels(std::int16_t left_mm_s, std::int16_t right_mm_s) {
+    if (state_ != LinkState::connected) return DriveStatus::not_connected;
+    const long l = std::lround(left_mm_s / params_.vel2_divisor_mm_s);
+    const long r = std::lround(right_mm_s / params_.vel2_divisor_mm_s);
+    if (l < -128 || l > 127 || r < -128 || r > 127) return DriveStatus::rejected;
+    const std::int16_t packed = static_cast<std::int16_t>((static_cast<std::uint16_t>(static_cast<std::uint8_t>(l)) << 8) |
+                                                          static_cast<std::uint8_t>(r));
+    send_int(command::kVel2, packed, now_us_);
+    return DriveStatus::ok;
+  }
+
+  // ---- Drive ----
+  DriveStatus set_velocity(std::int16_t translation_mm_s, std::int16_t rotation_deg_s) override {
+    wanted_translation_ = translation_mm_s;
+    wanted_rotation_ = rotation_deg_s;
+    return state_ == LinkState::connected ? DriveStatus::ok : DriveStatus::not_connected;
+  }
+  DriveStatus stop() override { return set_velocity(0, 0); }
+  DriveState state() const override { return drive_; }
+
+  // ---- Sonar ----
+  SonarStatus take_readings(SonarReading* out, std::size_t capacity, std::size_t& count) override {
+    count = 0;
+    while (count < capacity && readings_head_ != readings_tail_) {
+      out[count++] = readings_[readings_tail_];
+      readings_tail_ = (readings_tail_ + 1) % kReadingCapacity;
+    }
+    if (state_ != LinkState::connected) return SonarStatus::not_connected;
+    return count ? SonarStatus::ok : SonarStatus::no_data;
+  }
+  std::size_t disc_count() const override { return params_.sonar_count; }
+  SonarMount mount(std::size_t disc) const override { return disc < params_.sonar_count ? params_.sonar[disc] : SonarMount{0, 0, 0}; }
+  std::uint32_t dropped_readings() const { return dropped_readings_; }
+
+ private:
+  static constexpr std::uint32_t kMaxAttempts = 10;
+
+  void receive(std::uint64_t now_us) {
+    std::uint8_t buffer[256];
+    // Bounded: at most 8 reads of 256 bytes per tick (far more than 100 ms at 115200 baud).
+    for (int reads = 0; reads < 8; ++reads) {
+      const SerialResult r = port_.read(buffer, sizeof buffer);
+      if (r.status != SerialStatus::ok || r.bytes == 0) return;
+      for (std::size_t i = 0; i < r.bytes; ++i) {
+        if (parser_.feed(buffer[i], now_us) == PacketParser::Result::packet) handle(parser_.packet(), now_us);
+      }
+    }
+  }
+
+  void handle(const Packet& p, std::uint64_t now_us) {
+    const bool is_sip = p.type == packet_type::kSipStopped || p.type == packet_type::kSipMoving;
+    if (state_ == LinkState::syncing) {
+      if (is_sip) {  // the robot is still open from an earlier client: close it, start over
+        send_int(command::kClose, 1, now_us);
+        sync_step_ = 0;
+        step_deadline_us_ = now_us + 200000;
+        return;
+      }
+      if (p.type != sync_step_) return;  // not the echo we wait for
+      if (sync_step_ == 2) read_identity(p);
+      ++sync_step_;
+      if (sync_step_ <= 2) {
+        send_sync(now_us);
+      } else {
+        send_int(command::kOpen, 1, now_us);
+        state_ = LinkState::opening;
+        step_deadline_us_ = now_us + kReplyTimeoutUs;
+      }
+      return;
+    }
+    if (!is_sip) return;  // CONFIG, ENCODER, unknown: not used
+    Sip sip;
+    if (!decode_sip(p, sip)) return;
+    last_sip_us_ = now_us;
+    if (state_ == LinkState::opening) {
+      send_int(command::kEnable, 1, now_us);
+      send_int(command::kSonar, 1, now_us);
+      state_ = LinkState::connected;
+      wanted_translation_ = wanted_rotation_ = 0;
+    } else if (state_ == LinkState::link_lost) {
+      state_ = LinkState::connected;  // back: stop first, the navigator re-commands
+      wanted_translation_ = wanted_rotation_ = 0;
+      sent_translation_ = sent_rotation_ = 1;  // force a resend of the stop
+    }
+    absorb(sip, now_us);
+  }
+
+  void absorb(const Sip& sip, std::uint64_t now_us) {
+    if (!have_theta0_) {
+      have_theta0_ = true;
+      theta0_raw_ = sip.theta_raw;
+    }
+    odometry_.update(sip);
+    // Deltas in the robot's encoder axes, turned into the frame of its pose
+    // at the first SIP (x forward, y left).
+    const double dx = static_cast<double>(odometry_.x_units()) * params_.dist_conv_mm;
+    const double dy = static_cast<double>(odometry_.y_units()) * params_.dist_conv_mm;
+    const double a = -static_cast<double>(theta0_raw_) * params_.angle_conv_rad;
+    drive_.odometry.x_mm = dx * std::cos(a) - dy * std::sin(a);
+    drive_.odometry.y_mm = dx * std::sin(a) + dy * std::cos(a);
+    drive_.odometry.theta_deg = static_cast<double>(odometry_.theta_units()) * params_.angle_conv_rad * 57.29577951308232;
+    drive_.left_mm_s = sip.left_mm_s;
+    drive_.right_mm_s = sip.right_mm_s;
+    drive_.left_stalled = (sip.stall_bumpers & 0x0001u) != 0;
+    drive_.right_stalled = (sip.stall_bumpers & 0x0100u) != 0;
+    drive_.rear_bumpers = static_cast<std::uint8_t>((sip.stall_bumpers >> 1) & 0x7Fu);
+    drive_.front_bumpers = static_cast<std::uint8_t>((sip.stall_bumpers >> 9) & 0x7Fu);
+    drive_.motors_enabled = (sip.flags & 0x0001u) != 0;
+    drive_.time_us = now_us;
+    for (std::size_t k = 0; k < sip.reading_count; ++k) {
+      if (sip.readings[k].disc >= params_.sonar_count) continue;  // more discs than this robot has
+      SonarReading r;
+      r.disc = sip.readings[k].disc;
+      const double mm = sip.readings[k].range_raw * params_.range_conv_mm;
+      r.range_mm = static_cast<std::uint16_t>(mm > 65535.0 ? 65535.0 : mm);
+      r.time_us = now_us;
+      r.valid = true;
+      const std::size_t next = (readings_head_ + 1) % kReadingCapacity;
+      if (next == readings_tail_) {  // full: drop the oldest, and count it
+        readings_tail_ = (readings_tail_ + 1) % kReadingCapacity;
+        ++dropped_readings_;
+      }
+      readings_[readings_head_] = r;
+      readings_head_ = next;
+    }
+  }
+
+  void read_identity(const Packet& p) {
+    // Three NUL-terminated strings: name, class, subclass.
+    std::size_t at = 0;
+    for (int field = 0; field < 2 && at < p.size; ++field) {
+      while (at < p.size && p.data[at] != 0) ++at;
+      ++at;
+    }
+    std::size_t n = 0;
+    while (at < p.size && p.data[at] != 0 && n + 1 < sizeof subclass_) subclass_[n++] = static_cast<char>(p.data[at++]);
+    subclass_[n] = '\0';
+  }
+
+  void retry(std::uint64_t now_us) {
+    ++attempts_;
+    if (attempts_ >= kMaxAttempts) {  // give up this round; start again later
+      ++handshake_failures_;
+      attempts_ = 0;
+    }
+    if (attempts_ % 4 == 3) send_int(command::kOpen, 1, now_us);  // "may be connected but not open": dislodge
+    state_ = LinkState::syncing;
+    sync_step_ = 0;
+    send_sync(now_us);
+  }
+
+  void send_sync(std::uint64_t now_us) {
+    send_bare(static_cast<std::uint8_t>(sync_step_), now_us);
+    step_deadline_us_ = now_us + kReplyTimeoutUs;
+  }
+
+  void send_motion(std::uint64_t now_us) {
+    const bool changed = wanted_translation_ != sent_translation_ || wanted_rotation_ != sent_rotation_;
+    if (changed || now_us > last_motion_us_ + kKeepAliveUs) {
+      send_int(command::kVel, wanted_translation_, now_us);
+      send_int(command::kRVel, wanted_rotation_, now_us);
+      sent_translation_ = wanted_translation_;
+      sent_rotation_ = wanted_rotation_;
+      last_motion_us_ = now_us;
+    }
+  }
+
+  void send_bare(std::uint8_t cmd, std::uint64_t now_us) {
+    PacketWriter w(cmd);
+    write(w, now_us);
+  }
+  void send_int(std::uint8_t cmd, std::int32_t value, std::uint64_t now_us) {
+    PacketWriter w(cmd);
+    w.int_argument(value);
+    write(w, now_us);
+  }
+  void write(PacketWriter& w, std::uint64_t now_us) {
+    const std::uint8_t* bytes = w.finish();
+    (void)port_.write(bytes, w.size());  // a full or closed port shows up as a lost link
+    last_sent_us_ = now_us;
+  }
+
+  SerialPort& port_;
+  const RobotParams& params_;
+  PacketParser parser_;
+  OdometryUnwrapper odometry_;
+  LinkState state_ = LinkState::disconnected;
+  int sync_step_ = 0;
+  std::uint32_t attempts_ = 0;
+  std::uint32_t handshake_failures_ = 0;
+  std::uint32_t link_losses_ = 0;
+  std::uint64_t step_deadline_us_ = 0;
+  std::uint64_t last_sip_us_ = 0;
+  std::uint64_t last_sent_us_ = 0;
+  std::uint64_t last_motion_us_ = 0;
+  std::uint64_t now_us_ = 0;
+  std::int16_t wanted_translation_ = 0;
+  std::int16_t wanted_rotation_ = 0;
+  std::int16_t sent_translation_ = 0;
+  std::int16_t sent_rotation_ = 0;
+  bool have_theta0_ = false;
+  std::int16_t theta0_raw_ = 0;
+  DriveState drive_{};
+  SonarReading readings_[kReadingCapacity] = {};
+  std::size_t readings_head_ = 0;
+  std::size_t readings_tail_ = 0;
+  std::uint32_t dropped_readings_ = 0;
+  char subclass_[24] = {};
+};
+
+}  // namespace safepath::hal::p2os
