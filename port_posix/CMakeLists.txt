@@ -11,6 +11,7 @@ add_library(safepath_posix STATIC
   explore/explore_scene.cpp
   cli/explore_command.cpp
   cli/bench_explore.cpp
+  p2sim/robot_sim.cpp
   cli/arguments.cpp
   cli/plan_options.cpp
   cli/plan_command.cpp

@@ -11,6 +11,7 @@ add_executable(safepath_tests
   port_posix/test_grid_map.cpp
   port_posix/test_exploration.cpp
   hal/test_p2os_packet.cpp
+  port_posix/test_robot_sim.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2WithMain)

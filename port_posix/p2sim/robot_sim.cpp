@@ -1,0 +1,350 @@
+#include "port_posix/p2sim/robot_sim.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "hal/p2os/commands.h"
+
+namespace safepath::posix {
+namespace {
+
+namespace cmd = hal::p2os::command;
+using hal::p2os::Packet;
+using hal::p2os::PacketWriter;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr std::uint64_t kPhysicsStepUs = 10000;
+
+double approach(double value, double target, double up, double down, double dt) {
+  const bool speeding_up = std::fabs(target) > std::fabs(value) && (value * target >= 0.0);
+  const double rate = speeding_up ? up : down;
+  const double step = rate * dt;
+  if (std::fabs(target - value) <= step) return target;
+  return value + (target > value ? step : -step);
+}
+
+}  // namespace
+
+RobotSim::RobotSim(const GridMap& world, const SimConfig& config, TruePose start)
+    : world_(world), config_(config), pose_(start), odometry_origin_(start), rng_(config.seed) {
+  reset_link();
+}
+
+void RobotSim::reset_link() {
+  link_ = Link::waiting;
+  sync_stage_ = 0;
+  close_requested_ = false;
+  motors_enabled_ = false;
+  target_v_mm_s_ = target_w_deg_s_ = 0.0;
+  max_v_mm_s_ = config_.max_trans_mm_s;
+  max_w_deg_s_ = config_.max_rot_deg_s;
+  trans_accel_ = config_.trans_accel_mm_s2;
+  trans_decel_ = config_.trans_decel_mm_s2;
+  rot_accel_ = config_.rot_accel_deg_s2;
+  sonar_on_ = true;
+  watchdog_stopped_ = false;
+  pending_readings_.clear();
+}
+
+void RobotSim::receive(const std::uint8_t* data, std::size_t size, std::uint64_t now_us) {
+  for (std::size_t i = 0; i < size; ++i) {
+    if (parser_.feed(data[i], now_us) == hal::p2os::PacketParser::Result::packet) handle(parser_.packet(), now_us);
+  }
+}
+
+void RobotSim::handle(const Packet& p, std::uint64_t now_us) {
+  if (commands_seen_.size() < 100000) commands_seen_.push_back(p.type);
+  if (link_ == Link::waiting) {
+    handle_waiting(p);
+    if (link_ == Link::open) {
+      last_command_us_ = now_us;
+      next_sip_us_ = sim_time_us_ + config_.sip_period_us;
+      next_sonar_us_ = sim_time_us_;
+    }
+    return;
+  }
+  handle_open(p, now_us);
+}
+
+// Wait state (section 10): a bare ID 0 is SYNC0 and restarts the handshake
+// at any point; bare 1 and 2 continue it; an ID 2 with an argument is CLOSE
+// (ARIA's CLOSE(1)), never SYNC2; OPEN (ID 1, bare or with an argument) is
+// accepted only after SYNC2.
+void RobotSim::handle_waiting(const Packet& p) {
+  const bool bare = !p.has_argument();
+  if (p.type == hal::p2os::packet_type::kSync0 && bare) {
+    PacketWriter w(hal::p2os::packet_type::kSync0);
+    send(w);
+    sync_stage_ = 1;
+  } else if (p.type == cmd::kOpen && sync_stage_ >= 3) {
+    link_ = Link::open;
+    motors_enabled_ = false;  // until ENABLE 1
+    close_requested_ = false;
+  } else if (p.type == hal::p2os::packet_type::kSync1 && bare && sync_stage_ == 1) {
+    PacketWriter w(hal::p2os::packet_type::kSync1);
+    send(w);
+    sync_stage_ = 2;
+  } else if (p.type == hal::p2os::packet_type::kSync2 && bare && sync_stage_ == 2) {
+    PacketWriter w(hal::p2os::packet_type::kSync2);
+    w.c_string(config_.name.c_str()).c_string("Pioneer").c_string(config_.robot->subclass);
+    send(w);
+    sync_stage_ = 3;
+  } else if (p.type == cmd::kClose && !bare) {
+    sync_stage_ = 0;  // CLOSE while not open: nothing to close
+  }
+}
+
+void RobotSim::handle_open(const Packet& p, std::uint64_t now_us) {
+  last_command_us_ = now_us;
+  watchdog_stopped_ = false;  // any packet revives the robot at its last commanded speeds
+  std::int32_t arg = 0;
+  const bool has_int = p.int_argument(arg);
+  switch (p.type) {
+    case cmd::kPulse:
+    case cmd::kOpen:
+      break;
+    case cmd::kClose:
+      motors_enabled_ = false;
+      target_v_mm_s_ = target_w_deg_s_ = 0.0;
+      v_mm_s_ = w_deg_s_ = 0.0;
+      link_ = Link::waiting;
+      sync_stage_ = 0;
+      close_requested_ = true;
+      break;
+    case cmd::kEnable:
+      if (has_int) motors_enabled_ = arg != 0;
+      break;
+    case cmd::kSetA:
+      if (has_int && arg > 0) trans_accel_ = arg;
+      if (has_int && arg < 0) trans_decel_ = -arg;
+      break;
+    case cmd::kSetV:
+      if (has_int && arg >= 0) max_v_mm_s_ = std::min<double>(arg, config_.max_trans_mm_s);
+      break;
+    case cmd::kSetRV:
+      if (has_int && arg >= 0) max_w_deg_s_ = std::min<double>(arg, config_.max_rot_deg_s);
+      break;
+    case cmd::kSetRA:
+      if (has_int && arg != 0) rot_accel_ = std::abs(arg);
+      break;
+    case cmd::kSetO:
+      odometry_origin_ = pose_;
+      break;
+    case cmd::kVel:
+      if (has_int) target_v_mm_s_ = std::clamp<double>(arg, -max_v_mm_s_, max_v_mm_s_);
+      break;
+    case cmd::kRVel:
+    case cmd::kRotate:
+      if (has_int) target_w_deg_s_ = std::clamp<double>(arg, -max_w_deg_s_, max_w_deg_s_);
+      break;
+    case cmd::kVel2:
+      if (has_int) {
+        // The packed value may arrive negated (0x1B): rebuild the 16 bits first.
+        const std::uint16_t packed = static_cast<std::uint16_t>(static_cast<std::int16_t>(arg));
+        const double left = static_cast<std::int8_t>(packed >> 8) * config_.robot->vel2_divisor_mm_s;
+        const double right = static_cast<std::int8_t>(packed & 0xFF) * config_.robot->vel2_divisor_mm_s;
+        target_v_mm_s_ = std::clamp((left + right) / 2.0, -max_v_mm_s_, max_v_mm_s_);
+        const double w_rad = (right - left) / 2.0 * config_.robot->diff_conv_rad_s;
+        target_w_deg_s_ = std::clamp(w_rad * 180.0 / kPi, -max_w_deg_s_, max_w_deg_s_);
+      }
+      break;
+    case cmd::kStop:
+      target_v_mm_s_ = target_w_deg_s_ = 0.0;
+      break;
+    case cmd::kEStop:
+      target_v_mm_s_ = target_w_deg_s_ = 0.0;
+      v_mm_s_ = w_deg_s_ = 0.0;
+      break;
+    case cmd::kSonar:
+      if (has_int) sonar_on_ = arg != 0;
+      break;
+    case cmd::kConfig:
+      if (config_.answer_config) {
+        PacketWriter w(hal::p2os::packet_type::kConfig);
+        w.c_string("Pioneer").c_string(config_.robot->subclass).c_string("SIM").u8(0);
+        w.u16(500).u16(2200).u16(300).u16(2000).u16(500);  // top rot vel, trans vel, rot acc, trans acc, PWM
+        w.c_string(config_.name.c_str()).u8(100).u8(0).u8(0);  // SIP cycle ms, host baud, aux baud
+        w.u16(0).u16(1).u8(1);                                 // gripper, front sonar, rear sonar
+        w.u16(110).u16(16570).u16(static_cast<std::uint16_t>(config_.watchdog_us / 1000));
+        w.u8(0).u16(0).u16(0).u16(0).u16(0);                   // -, stall PWM, stall count, joystick vel, rot vel
+        w.u16(300).u16(1000).u16(300).u16(300);                // current rot vel, trans vel, rot acc, rot dec
+        w.u16(40).u16(20).u16(0);                              // rotation KP, KV, KI
+        w.u16(300).u16(300);                                   // trans acc, trans dec
+        w.u16(40).u16(30).u16(0);                              // translation KP, KV, KI
+        w.u8(5).u8(5).u8(0).u8(static_cast<std::uint8_t>(config_.sonar_period_us / 1000));
+        w.u8(0);                                               // autobaud: no baud switching
+        send(w);
+      }
+      break;
+    default:
+      break;  // BATTERYINFO (62), SOUNDTOG, and every unknown command: ignored
+  }
+}
+
+void RobotSim::advance(std::uint64_t now_us) {
+  // Bounded: a caller that sleeps for a long time is caught up by at most
+  // 10 simulated seconds at once.
+  if (now_us > sim_time_us_ + 10000000) sim_time_us_ = now_us - 10000000;
+  while (sim_time_us_ + kPhysicsStepUs <= now_us) {
+    sim_time_us_ += kPhysicsStepUs;
+    if (link_ == Link::open && !watchdog_stopped_ && sim_time_us_ > last_command_us_ + config_.watchdog_us) {
+      watchdog_stopped_ = true;
+      ++watchdog_trips_;
+    }
+    physics_step(static_cast<double>(kPhysicsStepUs) * 1e-6);
+    if (link_ != Link::open) continue;
+    while (sonar_on_ && next_sonar_us_ <= sim_time_us_) {
+      fire_sonar(next_sonar_us_);
+      next_sonar_us_ += config_.sonar_period_us;
+    }
+    while (next_sip_us_ <= sim_time_us_) {
+      send_sip();
+      next_sip_us_ += config_.sip_period_us;
+    }
+  }
+}
+
+void RobotSim::physics_step(double dt) {
+  const bool driving = link_ == Link::open && motors_enabled_ && !watchdog_stopped_;
+  const double tv = driving ? target_v_mm_s_ : 0.0;
+  const double tw = driving ? target_w_deg_s_ : 0.0;
+  v_mm_s_ = approach(v_mm_s_, tv, trans_accel_, trans_decel_, dt);
+  w_deg_s_ = approach(w_deg_s_, tw, rot_accel_, rot_accel_, dt);
+  pose_.theta_rad += w_deg_s_ * kPi / 180.0 * dt;
+  pose_.theta_rad = std::remainder(pose_.theta_rad, 2.0 * kPi);
+  const double nx = pose_.x_m + v_mm_s_ * 1e-3 * dt * std::cos(pose_.theta_rad);
+  const double ny = pose_.y_m + v_mm_s_ * 1e-3 * dt * std::sin(pose_.theta_rad);
+  if (v_mm_s_ != 0.0 && collides(nx, ny)) {
+    if (!stalled_) ++contacts_;
+    stalled_ = true;
+    bumpers_ = v_mm_s_ > 0 ? static_cast<std::uint16_t>(0x1Fu << 9) : static_cast<std::uint16_t>(0x1Fu << 1);
+    v_mm_s_ = 0.0;
+    return;
+  }
+  if (v_mm_s_ != 0.0) {
+    stalled_ = false;
+    bumpers_ = 0;
+  }
+  pose_.x_m = nx;
+  pose_.y_m = ny;
+}
+
+bool RobotSim::blocked_at(double x_m, double y_m) const {
+  const double map_y = world_.height * config_.resolution_m - y_m;
+  const int cx = static_cast<int>(std::floor(x_m / config_.resolution_m));
+  const int cy = static_cast<int>(std::floor(map_y / config_.resolution_m));
+  if (cx < 0 || cy < 0 || cx >= world_.width || cy >= world_.height) return true;
+  return world_.is_blocked(cx, cy);
+}
+
+bool RobotSim::collides(double x_m, double y_m) const {
+  const double r = config_.robot->robot_radius_mm * 1e-3;
+  const double res = config_.resolution_m;
+  const double top = world_.height * res;
+  const int x0 = static_cast<int>(std::floor((x_m - r) / res)) - 1;
+  const int x1 = static_cast<int>(std::floor((x_m + r) / res)) + 1;
+  const int y0 = static_cast<int>(std::floor((top - y_m - r) / res)) - 1;
+  const int y1 = static_cast<int>(std::floor((top - y_m + r) / res)) + 1;
+  for (int cy = y0; cy <= y1; ++cy) {
+    for (int cx = x0; cx <= x1; ++cx) {
+      const bool wall = cx < 0 || cy < 0 || cx >= world_.width || cy >= world_.height || world_.is_blocked(cx, cy);
+      if (!wall) continue;
+      // Nearest point of the cell's square to the disc centre.
+      const double qx = std::clamp(x_m, cx * res, (cx + 1) * res);
+      const double qy = std::clamp(top - y_m, cy * res, (cy + 1) * res);
+      const double dx = qx - x_m;
+      const double dy = qy - (top - y_m);
+      if (dx * dx + dy * dy < r * r) return true;
+    }
+  }
+  return false;
+}
+
+double RobotSim::clearance_m() const {
+  const double res = config_.resolution_m;
+  const double top = world_.height * res;
+  const double r = config_.robot->robot_radius_mm * 1e-3;
+  const int reach = static_cast<int>(std::ceil(2.0 / res));
+  const int cx0 = static_cast<int>(std::floor(pose_.x_m / res));
+  const int cy0 = static_cast<int>(std::floor((top - pose_.y_m) / res));
+  double best = 2.0;
+  for (int cy = cy0 - reach; cy <= cy0 + reach; ++cy) {
+    for (int cx = cx0 - reach; cx <= cx0 + reach; ++cx) {
+      const bool wall = cx < 0 || cy < 0 || cx >= world_.width || cy >= world_.height || world_.is_blocked(cx, cy);
+      if (!wall) continue;
+      const double qx = std::clamp(pose_.x_m, cx * res, (cx + 1) * res);
+      const double qy = std::clamp(top - pose_.y_m, cy * res, (cy + 1) * res);
+      best = std::min(best, std::hypot(qx - pose_.x_m, qy - (top - pose_.y_m)));
+    }
+  }
+  return best - r;
+}
+
+double RobotSim::cast_ray(double x_m, double y_m, double heading) const {
+  const double step = config_.resolution_m * 0.25;
+  const double limit = config_.sonar_max_range_mm * 1e-3;
+  for (double d = 0.0; d <= limit; d += step) {
+    if (blocked_at(x_m + d * std::cos(heading), y_m + d * std::sin(heading))) return d;
+  }
+  return limit;
+}
+
+// One disc per array fires every 40 ms, in order 0..7 and 8..15; the beam
+// is sampled by five rays across its width and reports the nearest echo.
+void RobotSim::fire_sonar(std::uint64_t) {
+  const auto& robot = *config_.robot;
+  std::uniform_real_distribution<double> noise(-config_.sonar_noise_mm, config_.sonar_noise_mm);
+  for (std::size_t array = 0; array < 2; ++array) {
+    const std::size_t disc = array * 8 + static_cast<std::size_t>(sonar_index_);
+    if (disc >= robot.sonar_count) continue;
+    const auto& m = robot.sonar[disc];
+    const double c = std::cos(pose_.theta_rad);
+    const double s = std::sin(pose_.theta_rad);
+    const double sx = pose_.x_m + (m.x_mm * c - m.y_mm * s) * 1e-3;
+    const double sy = pose_.y_m + (m.x_mm * s + m.y_mm * c) * 1e-3;
+    const double axis = pose_.theta_rad + m.heading_deg * kPi / 180.0;
+    double nearest = config_.sonar_max_range_mm * 1e-3;
+    const double half = config_.sonar_beam_deg * 0.5 * kPi / 180.0;
+    for (int k = -2; k <= 2; ++k) nearest = std::min(nearest, cast_ray(sx, sy, axis + half * k / 2.0));
+    const double mm = std::clamp(nearest * 1000.0 + noise(rng_), 0.0, config_.sonar_max_range_mm);
+    const auto raw = static_cast<std::uint16_t>(std::lround(mm / robot.range_conv_mm));
+    if (pending_readings_.size() >= hal::p2os::kMaxSipReadings) pending_readings_.erase(pending_readings_.begin());
+    pending_readings_.push_back({static_cast<std::uint8_t>(disc), raw});
+  }
+  sonar_index_ = (sonar_index_ + 1) % 8;
+}
+
+void RobotSim::send_sip() {
+  const auto& robot = *config_.robot;
+  hal::p2os::Sip sip;
+  const double dx = (pose_.x_m - odometry_origin_.x_m) * 1000.0;
+  const double dy = (pose_.y_m - odometry_origin_.y_m) * 1000.0;
+  const double a = odometry_origin_.theta_rad;
+  const double ox = std::cos(a) * dx + std::sin(a) * dy;
+  const double oy = -std::sin(a) * dx + std::cos(a) * dy;
+  const double oth = std::remainder(pose_.theta_rad - a, 2.0 * kPi);
+  sip.moving = v_mm_s_ != 0.0 || w_deg_s_ != 0.0;
+  sip.x_raw = static_cast<std::uint16_t>(std::lround(ox / robot.dist_conv_mm) & 0x7FFF);
+  sip.y_raw = static_cast<std::uint16_t>(std::lround(oy / robot.dist_conv_mm) & 0x7FFF);
+  sip.theta_raw = static_cast<std::int16_t>(std::lround(oth / robot.angle_conv_rad));
+  const double w_rad = w_deg_s_ * kPi / 180.0;
+  sip.left_mm_s = static_cast<std::int16_t>(std::lround(v_mm_s_ - w_rad / robot.diff_conv_rad_s));
+  sip.right_mm_s = static_cast<std::int16_t>(std::lround(v_mm_s_ + w_rad / robot.diff_conv_rad_s));
+  sip.battery_decivolts = 130;
+  sip.stall_bumpers = static_cast<std::uint16_t>(bumpers_ | (stalled_ ? 0x0101u : 0u));
+  sip.flags = static_cast<std::uint16_t>((motors_enabled_ ? 1u : 0u) | (sonar_on_ ? 0x6u : 0u));
+  sip.reading_count = pending_readings_.size();
+  std::copy(pending_readings_.begin(), pending_readings_.end(), sip.readings);
+  pending_readings_.clear();
+  PacketWriter w(0);
+  hal::p2os::encode_sip(sip, w);
+  const std::uint8_t* bytes = w.finish();
+  out_.insert(out_.end(), bytes, bytes + w.size());
+}
+
+void RobotSim::send(PacketWriter& w) {
+  const std::uint8_t* bytes = w.finish();
+  out_.insert(out_.end(), bytes, bytes + w.size());
+}
+
+}  // namespace safepath::posix

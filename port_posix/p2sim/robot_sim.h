@@ -1,0 +1,122 @@
+// A simulated Pioneer 2-DX: the P2OS server side of the serial protocol
+// (handshake with the quirks of real clients, commands, SIPs every 100 ms,
+// the 2 s watchdog) over a differential-drive robot in a grid world with
+// 16 ray-cast sonar discs. Transport-free: bytes in, bytes out, time passed
+// in, so the same simulator serves a pty, a TCP socket or a test.
+// Facts: shared/research/p2os-protocol.md, sections 4-10.
+#pragma once
+
+#include <cstdint>
+#include <deque>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "hal/p2os/packet.h"
+#include "hal/p2os/robot_params.h"
+#include "hal/p2os/sip.h"
+#include "port_posix/maps/grid_map.h"
+
+namespace safepath::posix {
+
+struct SimConfig {
+  double resolution_m = 0.1;          // metres per map cell
+  bool answer_config = false;         // reply to CONFIG #18 (ARIA carries on without)
+  std::string name = "safepath-sim";  // SYNC2 name; the class is Pioneer
+  const hal::p2os::RobotParams* robot = &hal::p2os::kP2dx;
+  double sonar_noise_mm = 10.0;       // uniform noise on each range
+  double sonar_max_range_mm = 5000.0;
+  double sonar_beam_deg = 30.0;
+  std::uint64_t sip_period_us = 100000;
+  std::uint64_t sonar_period_us = 40000;  // one disc per array
+  std::uint64_t watchdog_us = 2000000;
+  double trans_accel_mm_s2 = 300.0;
+  double trans_decel_mm_s2 = 300.0;
+  double rot_accel_deg_s2 = 100.0;
+  double max_trans_mm_s = 2200.0;
+  double max_rot_deg_s = 500.0;
+  std::uint32_t seed = 1;
+};
+
+// Ground truth, in the world frame: metres, X east (map column), Y north,
+// theta counter-clockwise from east. map_y = height * resolution - Y.
+struct TruePose {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double theta_rad = 0.0;
+};
+
+class RobotSim {
+ public:
+  enum class Link : unsigned char { waiting, open };
+
+  RobotSim(const GridMap& world, const SimConfig& config, TruePose start);
+
+  // Bytes from the client, received at now_us.
+  void receive(const std::uint8_t* data, std::size_t size, std::uint64_t now_us);
+  // Runs the robot up to now_us (physics in 10 ms steps, sonar, SIPs).
+  void advance(std::uint64_t now_us);
+  // Bytes for the client produced so far; the caller sends and clears them.
+  std::vector<std::uint8_t>& outgoing() { return out_; }
+  // A new client: back to the wait state (the robot stays where it is).
+  void reset_link();
+
+  Link link() const { return link_; }
+  bool close_requested() const { return close_requested_; }  // CLOSE seen (a TCP server hangs up)
+  const TruePose& pose() const { return pose_; }
+  double speed_mm_s() const { return v_mm_s_; }
+  std::uint32_t contacts() const { return contacts_; }  // moves stopped by an obstacle
+  std::uint32_t watchdog_trips() const { return watchdog_trips_; }
+  bool motors_enabled() const { return motors_enabled_; }
+  // Clearance of the robot's disc to the nearest obstacle cell edge (m).
+  double clearance_m() const;
+  const std::vector<std::uint8_t>& commands_seen() const { return commands_seen_; }
+
+ private:
+  void handle(const hal::p2os::Packet& p, std::uint64_t now_us);
+  void handle_waiting(const hal::p2os::Packet& p);
+  void handle_open(const hal::p2os::Packet& p, std::uint64_t now_us);
+  void physics_step(double dt_s);
+  void fire_sonar(std::uint64_t now_us);
+  void send_sip();
+  void send(hal::p2os::PacketWriter& w);
+  bool collides(double x_m, double y_m) const;
+  double cast_ray(double x_m, double y_m, double heading_rad) const;
+  bool blocked_at(double x_m, double y_m) const;
+
+  const GridMap& world_;
+  SimConfig config_;
+  hal::p2os::PacketParser parser_;
+  std::vector<std::uint8_t> out_;
+  Link link_ = Link::waiting;
+  int sync_stage_ = 0;  // SYNC steps answered in the wait state
+  bool close_requested_ = false;
+  TruePose pose_;
+  TruePose odometry_origin_;  // SETO resets the encoders here
+  double v_mm_s_ = 0.0;
+  double w_deg_s_ = 0.0;
+  double target_v_mm_s_ = 0.0;
+  double target_w_deg_s_ = 0.0;
+  double max_v_mm_s_ = 0.0;
+  double max_w_deg_s_ = 0.0;
+  double trans_accel_ = 0.0;
+  double trans_decel_ = 0.0;
+  double rot_accel_ = 0.0;
+  bool motors_enabled_ = false;
+  bool sonar_on_ = true;
+  bool watchdog_stopped_ = false;
+  bool stalled_ = false;
+  std::uint16_t bumpers_ = 0;
+  std::uint64_t last_command_us_ = 0;
+  std::uint64_t sim_time_us_ = 0;
+  std::uint64_t next_sip_us_ = 0;
+  std::uint64_t next_sonar_us_ = 0;
+  int sonar_index_ = 0;  // position in each array's firing order
+  std::uint32_t contacts_ = 0;
+  std::uint32_t watchdog_trips_ = 0;
+  std::vector<hal::p2os::SipSonarReading> pending_readings_;
+  std::vector<std::uint8_t> commands_seen_;
+  std::mt19937 rng_;
+};
+
+}  // namespace safepath::posix
