@@ -12,13 +12,16 @@ add_library(safepath_posix STATIC
   cli/explore_command.cpp
   cli/bench_explore.cpp
   p2sim/robot_sim.cpp
+  serial/fd_serial.cpp
+  firmware/experiment.cpp
+  cli/demo_command.cpp
   cli/arguments.cpp
   cli/plan_options.cpp
   cli/plan_command.cpp
   cli/bench_command.cpp
 )
 target_include_directories(safepath_posix PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(safepath_posix PUBLIC safepath_core)
+target_link_libraries(safepath_posix PUBLIC safepath_core util)
 target_compile_options(safepath_posix PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath_posix PRIVATE SAFEPATH_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 

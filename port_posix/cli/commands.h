@@ -11,5 +11,6 @@ int run_plan_command(int argc, char** argv);
 int run_bench_command(int argc, char** argv);
 int run_explore_command(int argc, char** argv);
 int run_bench_explore(bool json, bool include_large);
+int run_demo_command(int argc, char** argv);
 
 }  // namespace safepath::posix

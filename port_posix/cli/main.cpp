@@ -14,6 +14,7 @@ void print_help(std::FILE* out) {
                "Safe path planning with the Hopfield-network planner (CDT-ordered Gauss-Seidel).\n"
                "\n"
                "commands:\n"
+               "  demo    the robot experiment: firmware + simulated Pioneer 2 over a pty\n"
                "  plan    plan a safe path on a map file (MovingAI .map or PGM)\n"
                "  explore on-line planning in an unknown world (the paper's Section VI.2)\n"
                "  bench   benchmark replans against A* (and, with --explore, D* Lite)\n"
@@ -38,6 +39,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(command, "plan") == 0) return run_plan_command(argc, argv);
     if (std::strcmp(command, "bench") == 0) return run_bench_command(argc, argv);
     if (std::strcmp(command, "explore") == 0) return run_explore_command(argc, argv);
+    if (std::strcmp(command, "demo") == 0) return run_demo_command(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "safepath %s: internal error: %s\n", command, e.what());
     return kExitUsage;

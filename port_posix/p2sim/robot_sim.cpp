@@ -280,11 +280,39 @@ double RobotSim::clearance_m() const {
   return best - r;
 }
 
-double RobotSim::cast_ray(double x_m, double y_m, double heading) const {
-  const double step = config_.resolution_m * 0.25;
+// One ray of a sonar beam. Smooth walls reflect sound specularly: a ray
+// that meets a wall face more than kSpecularLimitRad from its normal sends
+// no echo back. Exposed (convex) corners scatter weakly: only rays in the
+// main lobe (kCornerLobeRad off the axis) hear them. Without
+// this, a 30-degree beam sees a wall it passes obliquely at the nearest
+// point of the beam, and a mapper that puts echoes on the beam axis draws
+// walls that are not there.
+double RobotSim::cast_ray(double x_m, double y_m, double heading, double off_axis_rad) const {
+  constexpr double kSpecularLimitRad = 40.0 * kPi / 180.0;
+  constexpr double kCornerLobeRad = 8.0 * kPi / 180.0;
+  const double res = config_.resolution_m;
+  const double step = res * 0.25;
   const double limit = config_.sonar_max_range_mm * 1e-3;
+  const double top = world_.height * res;
+  const double c = std::cos(heading), s = std::sin(heading);
+  int last_cx = static_cast<int>(std::floor(x_m / res));
+  int last_cy = static_cast<int>(std::floor((top - y_m) / res));
   for (double d = 0.0; d <= limit; d += step) {
-    if (blocked_at(x_m + d * std::cos(heading), y_m + d * std::sin(heading))) return d;
+    const double px = x_m + d * c, py = y_m + d * s;
+    const int cx = static_cast<int>(std::floor(px / res));
+    const int cy = static_cast<int>(std::floor((top - py) / res));
+    if (cx == last_cx && cy == last_cy) continue;
+    if (blocked_at(px, py)) {
+      const bool x_face = cx != last_cx, y_face = cy != last_cy;
+      const auto wall = [&](int x, int y) { return x < 0 || y < 0 || x >= world_.width || y >= world_.height || world_.is_blocked(x, y); };
+      const bool exposed_corner = !wall(last_cx, cy) && !wall(cx, last_cy);
+      if (exposed_corner || (x_face && y_face)) return std::fabs(off_axis_rad) <= kCornerLobeRad ? d : limit;
+      // Angle between the ray and the face normal.
+      const double incidence = x_face ? std::atan2(std::fabs(s), std::fabs(c)) : std::atan2(std::fabs(c), std::fabs(s));
+      return incidence <= kSpecularLimitRad ? d : limit;
+    }
+    last_cx = cx;
+    last_cy = cy;
   }
   return limit;
 }
@@ -305,7 +333,7 @@ void RobotSim::fire_sonar(std::uint64_t) {
     const double axis = pose_.theta_rad + m.heading_deg * kPi / 180.0;
     double nearest = config_.sonar_max_range_mm * 1e-3;
     const double half = config_.sonar_beam_deg * 0.5 * kPi / 180.0;
-    for (int k = -2; k <= 2; ++k) nearest = std::min(nearest, cast_ray(sx, sy, axis + half * k / 2.0));
+    for (int k = -2; k <= 2; ++k) nearest = std::min(nearest, cast_ray(sx, sy, axis + half * k / 2.0, half * k / 2.0));
     const double mm = std::clamp(nearest * 1000.0 + noise(rng_), 0.0, config_.sonar_max_range_mm);
     const auto raw = static_cast<std::uint16_t>(std::lround(mm / robot.range_conv_mm));
     if (pending_readings_.size() >= hal::p2os::kMaxSipReadings) pending_readings_.erase(pending_readings_.begin());

@@ -81,7 +81,7 @@ class RobotSim {
   void send_sip();
   void send(hal::p2os::PacketWriter& w);
   bool collides(double x_m, double y_m) const;
-  double cast_ray(double x_m, double y_m, double heading_rad) const;
+  double cast_ray(double x_m, double y_m, double heading_rad, double off_axis_rad) const;
   bool blocked_at(double x_m, double y_m) const;
 
   const GridMap& world_;

@@ -44,3 +44,20 @@ int safepath_freestanding_client_check() {
   g_client.tick(1000);
   return static_cast<int>(g_client.link_state());
 }
+
+#include "core/follower.h"
+#include "core/grid_pose.h"
+#include "core/navigator.h"
+#include "core/occupancy_grid.h"
+
+namespace {
+safepath::Navigator<24, 24> g_navigator;
+}
+
+int safepath_freestanding_navigator_check() {
+  g_navigator.configure(safepath::NavigatorConfig{});
+  g_navigator.set_goal({20, 20});
+  safepath::NavigatorInput in;
+  in.link_up = true;
+  return static_cast<int>(g_navigator.tick(in).state);
+}

@@ -1,0 +1,247 @@
+// One control tick of the robot (paper, Section VI.3): sense -> map ->
+// plan -> act. Sonar readings update the HIMM certainty grid, cells whose
+// obstacle state flips are passed to the HNN planner (which re-plans with
+// its sweep budget, restarting its field after new obstacles), and the
+// follower turns the path into wheel commands. Every step is bounded: the
+// readings per tick, the cells per reading and the planner's O(N) decision.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/follower.h"
+#include "core/grid_pose.h"
+#include "core/occupancy_grid.h"
+#include "core/planner.h"
+#include "hal/drive.h"
+#include "hal/sonar.h"
+
+namespace safepath {
+
+enum class NavigatorState : unsigned char { idle, navigating, arrived, no_path, link_lost, fault };
+
+constexpr const char* to_string(NavigatorState s) {
+  switch (s) {
+    case NavigatorState::idle: return "idle";
+    case NavigatorState::navigating: return "navigating";
+    case NavigatorState::arrived: return "arrived";
+    case NavigatorState::no_path: return "no_path";
+    case NavigatorState::link_lost: return "link_lost";
+    case NavigatorState::fault: return "fault";
+  }
+  return "unknown";
+}
+
+struct NavigatorConfig {
+  double resolution_m = 0.1;        // 10 m x 10 m as 100 x 100 cells (the paper)
+  double robot_radius_mm = 250.0;   // grown into C-space
+  double sonar_limit_mm = 1500.0;   // the paper's effective sonar range
+  double lookahead_cells = 4.0;     // the follower aims this far along the path
+  double beam_flank_rad = 0.26;     // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
+  double clearance_margin_mm = 50.0;  // added to the robot radius for C-space
+  // No path: turn in place for this many ticks to let the sonars re-examine
+  // the surroundings (sonar artefacts fade as rays pass through them) before
+  // giving up.
+  std::uint32_t no_path_patience_ticks = 60;
+  std::int16_t search_turn_deg_s = 30;
+  HimmConfig himm{};
+  FollowerConfig follower{};
+  HnnParams hnn{};                  // robot_radius_cells is set from robot_radius_mm
+  SweepBudget budget{};             // 2 sweeps per decision
+};
+
+struct NavigatorInput {
+  std::uint64_t now_us = 0;
+  bool link_up = false;
+  hal::DriveState drive{};
+  const hal::SonarReading* readings = nullptr;
+  std::size_t reading_count = 0;
+  const hal::SonarMount* mounts = nullptr;
+  std::size_t mount_count = 0;
+};
+
+struct NavigatorOutput {
+  std::int16_t translation_mm_s = 0;
+  std::int16_t rotation_deg_s = 0;
+  NavigatorState state = NavigatorState::idle;
+  PlanStatus plan_status = PlanStatus::no_path;
+  std::uint32_t sweeps = 0;
+  std::size_t cells_changed = 0;  // map cells that flipped this tick
+};
+
+template <int W, int H>
+class Navigator {
+ public:
+  static constexpr std::size_t kMaxReadingsPerTick = 32;
+  static constexpr std::size_t kMaxDiscs = 32;
+
+  ParamCheck configure(const NavigatorConfig& config) {
+    config_ = config;
+    config_.hnn.robot_radius_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
+    himm_ = HimmGrid<W, H>(config.himm);
+    const ParamCheck check = planner_.set_params(config_.hnn);
+    reset_map();
+    return check;
+  }
+  void reset_map() {
+    himm_.clear();
+    planner_.clear_map();
+    for (double& r : last_range_mm_) r = 5000.0;  // nothing seen ahead yet
+  }
+  // The map pose at which the robot's odometry reads (0, 0, 0).
+  void set_origin(const GridPose& origin) { origin_ = origin; }
+  void set_goal(Cell goal) {
+    goal_ = goal;
+    state_ = NavigatorState::navigating;
+    failed_ticks_ = 0;
+  }
+  void cancel() { state_ = NavigatorState::idle; }
+
+  NavigatorOutput tick(const NavigatorInput& in) {
+    NavigatorOutput out;
+    pose_ = from_odometry(origin_, in.drive.odometry.x_mm, in.drive.odometry.y_mm, in.drive.odometry.theta_deg);
+    if (!in.link_up) {
+      if (state_ == NavigatorState::navigating) state_ = NavigatorState::link_lost;
+      out.state = state_;
+      return out;  // stop: nothing can be commanded anyway
+    }
+    if (state_ == NavigatorState::link_lost) state_ = NavigatorState::navigating;
+    out.cells_changed = map_readings(in);
+    if (state_ == NavigatorState::navigating && contact(in.drive)) state_ = NavigatorState::fault;
+    if (state_ != NavigatorState::navigating) {
+      out.state = state_;
+      return out;
+    }
+    act(out);
+    out.state = state_;
+    return out;
+  }
+
+  NavigatorState state() const { return state_; }
+  const GridPose& pose() const { return pose_; }
+  const Planner<W, H>& planner() const { return planner_; }
+  const HimmGrid<W, H>& himm() const { return himm_; }
+  double free_ahead_mm() const { return free_ahead_mm(nullptr, 0); }
+
+ private:
+  static bool contact(const hal::DriveState& d) {
+    return d.left_stalled || d.right_stalled || d.front_bumpers != 0 || d.rear_bumpers != 0;
+  }
+
+  std::size_t map_readings(const NavigatorInput& in) {
+    std::size_t changed = 0;
+    const auto on_change = [this, &changed](int x, int y) {
+      planner_.set_obstacle(Cell{x, y}, himm_.occupied(x, y));
+      ++changed;
+    };
+    const double res = config_.resolution_m;
+    const double fx = std::cos(pose_.heading_rad), fy = std::sin(pose_.heading_rad);  // forward
+    const double lx = fy, ly = -fx;                                                    // left (y-down frame)
+    const std::size_t n = in.reading_count < kMaxReadingsPerTick ? in.reading_count : kMaxReadingsPerTick;
+    for (std::size_t k = 0; k < n; ++k) {
+      const hal::SonarReading& r = in.readings[k];
+      if (!r.valid || r.disc >= in.mount_count || r.disc >= kMaxDiscs) continue;
+      const hal::SonarMount& m = in.mounts[r.disc];
+      last_range_mm_[r.disc] = r.range_mm;
+      const double sx = pose_.x_m + (m.x_mm * fx + m.y_mm * lx) * 1e-3;
+      const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
+      const double axis = pose_.heading_rad - m.heading_deg * kPiValue / 180.0;
+      const double range_cells = r.range_mm * 1e-3 / res;
+      const double limit_cells = config_.sonar_limit_mm * 1e-3 / res;
+      himm_.update(sx / res, sy / res, axis, range_cells, limit_cells, on_change);
+      // The whole beam, not only its axis, was empty up to the echo: clear
+      // along its flanks too (the echo may have come from a flank, so they
+      // get no increment). This wipes the phantom cells that wide-beam
+      // echoes leave on the axis of sonars that see a wall obliquely.
+      const double flank_length = range_cells < limit_cells ? range_cells - 1.0 : limit_cells;
+      for (int part = 1; part <= 2; ++part) {
+        const double flank = config_.beam_flank_rad * part / 2.0;
+        himm_.clear_ray(sx / res, sy / res, axis - flank, flank_length, on_change);
+        himm_.clear_ray(sx / res, sy / res, axis + flank, flank_length, on_change);
+      }
+    }
+    himm_.clear_disc(pose_.x_m / res, pose_.y_m / res, config_.robot_radius_mm * 1e-3 / res, on_change);
+    mounts_ = in.mounts;
+    mount_count_ = in.mount_count;
+    return changed;
+  }
+
+  // Smallest recent range of the discs facing within 35 degrees of forward.
+  double free_ahead_mm(const hal::SonarMount* mounts, std::size_t count) const {
+    if (!mounts) {
+      mounts = mounts_;
+      count = mount_count_;
+    }
+    double free_mm = 5000.0;
+    for (std::size_t d = 0; d < count && d < kMaxDiscs; ++d) {
+      if (mounts[d].heading_deg > 35 || mounts[d].heading_deg < -35) continue;
+      if (last_range_mm_[d] < free_mm) free_mm = last_range_mm_[d];
+    }
+    return free_mm;
+  }
+
+  void act(NavigatorOutput& out) {
+    const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
+    const Cell start = nearest_unblocked(here);
+    // A goal inside grown C-space (or under a sonar artefact) is approached
+    // at the nearest free cell within a few cells instead.
+    const Cell goal = nearest_unblocked(goal_);
+    const PlanStatus status = planner_.plan(start, goal, config_.budget);
+    out.plan_status = status;
+    out.sweeps = planner_.last_sweeps().sweeps_run;
+    if (status != PlanStatus::ok) {
+      if (++failed_ticks_ >= config_.no_path_patience_ticks) {
+        state_ = NavigatorState::no_path;
+      } else {
+        out.rotation_deg_s = config_.search_turn_deg_s;
+      }
+      return;
+    }
+    failed_ticks_ = 0;
+    const auto& path = planner_.path();
+    const std::size_t ahead = static_cast<std::size_t>(config_.lookahead_cells);
+    const Cell target = planner_.path_cell(path.size() - 1 < ahead ? path.size() - 1 : ahead);
+    const double res = config_.resolution_m;
+    const FollowerCommand cmd = follow(pose_, (target.x + 0.5) * res, (target.y + 0.5) * res, (goal.x + 0.5) * res,
+                                       (goal.y + 0.5) * res, free_ahead_mm(nullptr, 0), config_.follower);
+    if (cmd.arrived) {
+      state_ = NavigatorState::arrived;
+      return;
+    }
+    out.translation_mm_s = cmd.translation_mm_s;
+    out.rotation_deg_s = cmd.rotation_deg_s;
+  }
+
+  // The robot's own cell can fall inside grown C-space (near a wall): plan
+  // from the nearest free cell within a few cells instead. Returns `here`
+  // when none is free (plan() then reports it blocked).
+  Cell nearest_unblocked(Cell here) {
+    planner_.update_map();
+    if (!planner_.blocked(here)) return here;
+    for (int r = 1; r <= 4; ++r) {
+      for (int dy = -r; dy <= r; ++dy) {
+        for (int dx = -r; dx <= r; ++dx) {
+          if ((dx < 0 ? -dx : dx) != r && (dy < 0 ? -dy : dy) != r) continue;
+          const Cell c{here.x + dx, here.y + dy};
+          if (!planner_.blocked(c)) return c;
+        }
+      }
+    }
+    return here;  // plan() then reports start_blocked
+  }
+
+  NavigatorConfig config_{};
+  Planner<W, H> planner_;
+  HimmGrid<W, H> himm_;
+  GridPose origin_{};
+  GridPose pose_{};
+  Cell goal_{0, 0};
+  NavigatorState state_ = NavigatorState::idle;
+  std::uint32_t failed_ticks_ = 0;
+  double last_range_mm_[kMaxDiscs] = {};
+  const hal::SonarMount* mounts_ = nullptr;
+  std::size_t mount_count_ = 0;
+};
+
+}  // namespace safepath

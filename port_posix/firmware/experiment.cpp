@@ -1,0 +1,201 @@
+#include "port_posix/firmware/experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "port_posix/firmware/robot_firmware.h"
+#include "port_posix/p2sim/robot_sim.h"
+#include "port_posix/serial/fd_serial.h"
+#include "port_posix/serial/posix_clock.h"
+
+namespace safepath::posix {
+namespace {
+
+constexpr std::uint64_t kSimStepUs = 10000;
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+template <int W, int H>
+ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& o) {
+  ExperimentReport report;
+  const double res = o.resolution_m;
+  // The pseudo-terminal: the simulator holds the master, the firmware opens
+  // the slave as a serial device (9600 baud, raw 8N1).
+  const OpenResult master = open_pty_master();
+  if (master.fd < 0) {
+    report.status = "setup_error";
+    report.error = master.error;
+    return report;
+  }
+  FdSerialPort robot_end(master.fd);
+  const OpenResult slave = open_serial_device(master.path, 9600);
+  if (slave.fd < 0) {
+    report.status = "setup_error";
+    report.error = slave.error;
+    return report;
+  }
+  FdSerialPort firmware_end(slave.fd);
+
+  SimConfig sim_config;
+  sim_config.resolution_m = res;
+  const TruePose start_pose{(start.x + 0.5) * res, world.height * res - (start.y + 0.5) * res, 0.0};
+  RobotSim sim(world, sim_config, start_pose);
+  auto firmware = std::make_unique<RobotFirmware<W, H>>(firmware_end, o.navigator);
+  if (firmware->params_check() != ParamCheck::ok) {
+    report.status = "setup_error";
+    report.error = to_message(firmware->params_check());
+    return report;
+  }
+  MonotonicClock wall;
+  SimulatedClock simulated;
+  hal::Clock& clock = o.realtime ? static_cast<hal::Clock&>(wall) : static_cast<hal::Clock&>(simulated);
+  const std::uint64_t t0 = clock.now_us();
+  firmware->start(0, GridPose{(start.x + 0.5) * res, (start.y + 0.5) * res, 0.0});
+  firmware->set_goal(goal);
+
+  std::ofstream csv;
+  if (!o.csv_path.empty()) {
+    csv.open(o.csv_path);
+    csv << "time_s,x_m,y_m,heading_deg,cmd_mm_s,cmd_deg_s,tick_us,sweeps,state,plan,link\n";
+  }
+  std::vector<double> tick_us;
+  report.min_clearance_m = sim.clearance_m();
+  auto map_point = [&](const TruePose& p) { return Point2{p.x_m, world.height * res - p.y_m}; };
+  report.trajectory.push_back(map_point(sim.pose()));
+  report.leg_starts.push_back(0);
+  ExperimentLeg leg;
+  std::uint64_t leg_start_us = 0;
+  std::uint64_t sim_us = 0;
+  std::uint8_t buffer[4096];
+  const std::uint64_t limit_us = static_cast<std::uint64_t>(o.leg_time_limit_s * 1e6);
+  int leg_index = 0;
+  while (true) {
+    sim_us += kSimStepUs;
+    clock.wait_until_us(t0 + sim_us);
+    if (o.realtime) {
+      const double late = static_cast<double>(clock.now_us()) - static_cast<double>(t0 + sim_us);
+      if (sim_us % kTickPeriodUs == 0) report.period_jitter_us_max = std::max(report.period_jitter_us_max, std::fabs(late));
+    }
+    // Robot side: bytes from the pty, physics, bytes back.
+    for (int reads = 0; reads < 16; ++reads) {
+      const hal::SerialResult r = robot_end.read(buffer, sizeof buffer);
+      if (r.bytes == 0) break;
+      sim.receive(buffer, r.bytes, sim_us);
+    }
+    sim.advance(sim_us);
+    auto& out = sim.outgoing();
+    std::size_t sent = 0;
+    while (sent < out.size()) {
+      const hal::SerialResult w = robot_end.write(out.data() + sent, out.size() - sent);
+      if (w.status != hal::SerialStatus::ok || w.bytes == 0) break;
+      sent += w.bytes;
+    }
+    out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(sent));
+    const Point2 here = map_point(sim.pose());
+    const Point2& last = report.trajectory.back();
+    const double step = std::hypot(here.x - last.x, here.y - last.y);
+    if (step > 0.005) {
+      leg.distance_m += step;
+      report.trajectory.push_back(here);
+    }
+    report.min_clearance_m = std::min(report.min_clearance_m, sim.clearance_m());
+    if (sim_us % kTickPeriodUs != 0) continue;
+
+    // Firmware side: one 0.1 s tick.
+    const TickRecord r = firmware->tick(sim_us);
+    ++report.ticks;
+    tick_us.push_back(r.compute_us);
+    if (o.realtime && clock.now_us() > t0 + sim_us + kTickPeriodUs) ++report.overruns;
+    if (csv) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%.1f,%.3f,%.3f,%.1f,%d,%d,%.0f,%u,%s,%s,%s\n", static_cast<double>(sim_us) * 1e-6, r.pose.x_m,
+                    r.pose.y_m, r.pose.heading_rad * 180.0 / kPiValue, r.output.translation_mm_s, r.output.rotation_deg_s,
+                    r.compute_us, r.output.sweeps, to_string(r.output.state), to_string(r.output.plan_status),
+                    hal::p2os::to_string(r.link));
+      csv << line;
+    }
+    const NavigatorState s = r.output.state;
+    const bool ended = s == NavigatorState::arrived || s == NavigatorState::no_path || s == NavigatorState::fault;
+    const bool timed_out = sim_us - leg_start_us > limit_us;
+    if (!ended && !timed_out) continue;
+    leg.sim_time_s = static_cast<double>(sim_us - leg_start_us) * 1e-6;
+    leg.reached = s == NavigatorState::arrived;
+    leg.end_state = timed_out && !ended ? "time_limit" : to_string(s);
+    report.legs.push_back(leg);
+    if (!leg.reached) {
+      report.status = leg.end_state;
+      break;
+    }
+    if (++leg_index >= o.legs) {
+      report.status = "reached";
+      break;
+    }
+    leg = ExperimentLeg{};
+    leg_start_us = sim_us;
+    report.leg_starts.push_back(report.trajectory.size() - 1);
+    firmware->set_goal(leg_index % 2 == 1 ? start : goal);
+  }
+  firmware->shutdown(sim_us);
+  report.collisions = sim.contacts();
+  report.tick_us_median = median_of(tick_us);
+  report.tick_us_max = tick_us.empty() ? 0.0 : *std::max_element(tick_us.begin(), tick_us.end());
+  report.learned.assign(static_cast<std::size_t>(world.width) * world.height, 0);
+  for (int y = 0; y < world.height && y < H; ++y)
+    for (int x = 0; x < world.width && x < W; ++x)
+      report.learned[static_cast<std::size_t>(y) * world.width + x] = firmware->navigator().himm().occupied(x, y) ? 1 : 0;
+  return report;
+}
+
+}  // namespace
+
+ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& options) {
+  if (world.width <= 128 && world.height <= 128) return run_with<128, 128>(world, start, goal, options);
+  if (world.width <= 512 && world.height <= 512) return run_with<512, 512>(world, start, goal, options);
+  ExperimentReport r;
+  r.status = "setup_error";
+  r.error = "worlds larger than 512x512 cells are not supported by the firmware build";
+  return r;
+}
+
+SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, double resolution_m, Cell start, Cell goal) {
+  static const char* kColours[] = {"#e8202a", "#1f6fd6", "#2aa84a", "#d67b1f"};
+  SvgScene scene;
+  scene.width_cells = world.width;
+  scene.height_cells = world.height;
+  scene.title = "safepath demo: true world (grey), learned HIMM obstacles (black), trajectories";
+  scene.raster_rgb.resize(static_cast<std::size_t>(world.width) * world.height * 3);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(world.width) * world.height; ++i) {
+    const bool learned = !report.learned.empty() && report.learned[i];
+    const bool real = world.blocked[i] != 0;
+    std::uint8_t* rgb = &scene.raster_rgb[i * 3];
+    rgb[0] = rgb[1] = rgb[2] = learned ? 25 : (real ? 180 : 255);
+    if (learned && !real) {
+      rgb[0] = 90;
+      rgb[1] = 90;
+      rgb[2] = 160;  // mapped where the world is free (sonar artefact)
+    }
+  }
+  for (std::size_t leg = 0; leg < report.leg_starts.size(); ++leg) {
+    SvgScene::Polyline line;
+    line.colour = kColours[leg % 4];
+    line.label = leg == 0 ? "S to G" : (leg == 1 ? "G back to S" : "leg " + std::to_string(leg + 1));
+    line.width_cells = 0.5;
+    const std::size_t end = leg + 1 < report.leg_starts.size() ? report.leg_starts[leg + 1] + 1 : report.trajectory.size();
+    for (std::size_t i = report.leg_starts[leg]; i < end; ++i) {
+      line.points.push_back({report.trajectory[i].x / resolution_m, report.trajectory[i].y / resolution_m});
+    }
+    scene.polylines.push_back(line);
+  }
+  scene.markers.push_back({{start.x + 0.5, start.y + 0.5}, "#30d030", "S"});
+  scene.markers.push_back({{goal.x + 0.5, goal.y + 0.5}, "#ff8c00", "G"});
+  return scene;
+}
+
+}  // namespace safepath::posix

@@ -1,0 +1,55 @@
+// The paper's Section VI.3 experiment on a simulated Pioneer 2: the firmware
+// drives from S to G through a world it does not know, then back to S with
+// the map it learned; firmware and simulator talk P2OS through a real
+// pseudo-terminal. Lockstep (as fast as the CPU allows, identical behaviour)
+// or real time at the true 0.1 s period.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/grid.h"
+#include "core/navigator.h"
+#include "port_posix/maps/grid_map.h"
+#include "port_posix/output/svg_scene.h"
+
+namespace safepath::posix {
+
+struct ExperimentOptions {
+  double resolution_m = 0.1;
+  bool realtime = false;
+  int legs = 2;                      // S->G, then G->S
+  double leg_time_limit_s = 900.0;   // simulated seconds per leg
+  NavigatorConfig navigator{};
+  std::string csv_path;              // per-tick telemetry, empty: none
+};
+
+struct ExperimentLeg {
+  bool reached = false;
+  double sim_time_s = 0.0;
+  double distance_m = 0.0;
+  std::string end_state;
+};
+
+struct ExperimentReport {
+  std::string status;  // reached, no_path, fault, link_lost, time_limit, setup_error
+  std::string error;
+  std::vector<ExperimentLeg> legs;
+  std::uint32_t collisions = 0;       // contacts in the simulator
+  double min_clearance_m = 0.0;       // robot edge to the nearest wall
+  std::uint32_t overruns = 0;         // ticks that finished after their deadline (real time)
+  double tick_us_median = 0.0;
+  double tick_us_max = 0.0;
+  double period_jitter_us_max = 0.0;  // real time: worst |tick start - deadline|
+  std::size_t ticks = 0;
+  std::vector<Point2> trajectory;     // true positions, metres, map frame (y down)
+  std::vector<std::size_t> leg_starts;
+  std::vector<std::uint8_t> learned;  // HIMM obstacle cells at the end, row-major
+};
+
+ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& options);
+
+// World, learned map and trajectories as one picture.
+SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, double resolution_m, Cell start, Cell goal);
+
+}  // namespace safepath::posix
