@@ -15,6 +15,8 @@ add_library(safepath_posix STATIC
   serial/fd_serial.cpp
   firmware/experiment.cpp
   cli/demo_command.cpp
+  cli/sim_command.cpp
+  cli/run_command.cpp
   cli/arguments.cpp
   cli/plan_options.cpp
   cli/plan_command.cpp

@@ -12,8 +12,12 @@ add_executable(safepath_tests
   port_posix/test_exploration.cpp
   hal/test_p2os_packet.cpp
   port_posix/test_robot_sim.cpp
+  port_posix/test_closed_loop.cpp
+  core/test_occupancy_grid.cpp
+  core/test_follower.cpp
 )
-target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                                  SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
 target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2WithMain)
 target_compile_options(safepath_tests PRIVATE ${SAFEPATH_WARNINGS})
 catch_discover_tests(safepath_tests)

@@ -16,6 +16,8 @@ void print_help(std::FILE* out) {
                "commands:\n"
                "  demo    the robot experiment: firmware + simulated Pioneer 2 over a pty\n"
                "  plan    plan a safe path on a map file (MovingAI .map or PGM)\n"
+               "  sim     a simulated Pioneer 2 (P2OS over TCP 8101 or a pty)\n"
+               "  run     the firmware loop in real time against any P2OS robot\n"
                "  explore on-line planning in an unknown world (the paper's Section VI.2)\n"
                "  bench   benchmark replans against A* (and, with --explore, D* Lite)\n"
                "\n"
@@ -40,6 +42,8 @@ int main(int argc, char** argv) {
     if (std::strcmp(command, "bench") == 0) return run_bench_command(argc, argv);
     if (std::strcmp(command, "explore") == 0) return run_explore_command(argc, argv);
     if (std::strcmp(command, "demo") == 0) return run_demo_command(argc, argv);
+    if (std::strcmp(command, "sim") == 0) return run_sim_command(argc, argv);
+    if (std::strcmp(command, "run") == 0) return run_run_command(argc, argv);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "safepath %s: internal error: %s\n", command, e.what());
     return kExitUsage;

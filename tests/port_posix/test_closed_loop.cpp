@@ -1,0 +1,122 @@
+// The whole robot in closed loop: firmware (P2OS client, HIMM, HNN planner,
+// follower) driving the simulated Pioneer through a real pty, in lockstep,
+// on several worlds: out to the goal and back, without touching anything.
+#include <catch2/catch.hpp>
+
+#include "port_posix/firmware/experiment.h"
+#include "port_posix/maps/grid_map.h"
+#include "port_posix/maps/map_generators.h"
+
+using namespace safepath;
+using namespace safepath::posix;
+
+namespace {
+
+GridMap bordered(GridMap m) {
+  for (int x = 0; x < m.width; ++x) m.blocked[static_cast<std::size_t>(x)] = m.blocked[static_cast<std::size_t>(m.height - 1) * m.width + x] = 1;
+  for (int y = 0; y < m.height; ++y) m.blocked[static_cast<std::size_t>(y) * m.width] = m.blocked[static_cast<std::size_t>(y) * m.width + m.width - 1] = 1;
+  return m;
+}
+
+GridMap text_world(const char* rows[], int height) {
+  GridMap m;
+  m.height = height;
+  m.width = static_cast<int>(std::string(rows[0]).size());
+  for (int y = 0; y < height; ++y)
+    for (char c : std::string(rows[y])) m.blocked.push_back(c == '@' ? 1 : 0);
+  return m;
+}
+
+void check_round_trip(const GridMap& world, Cell start, Cell goal) {
+  ExperimentOptions options;
+  const ExperimentReport r = run_experiment(world, start, goal, options);
+  INFO("status " << r.status << " " << r.error);
+  REQUIRE(r.status == "reached");
+  REQUIRE(r.legs.size() == 2);
+  CHECK(r.legs[0].reached);
+  CHECK(r.legs[1].reached);
+  CHECK(r.collisions == 0);
+  CHECK(r.min_clearance_m > 0.0);
+  CHECK(r.overruns == 0);
+}
+
+}  // namespace
+
+TEST_CASE("Closed loop: the bundled office, S to G and back, zero contacts", "[posix][closed_loop]") {
+  const auto office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
+  REQUIRE(office.ok);
+  check_round_trip(office.map, {5, 5}, {94, 94});
+}
+
+TEST_CASE("Closed loop: rooms with doors", "[posix][closed_loop]") {
+  check_round_trip(bordered(rooms_map(60, 60, 28, 10, 3)), {5, 5}, {54, 54});
+}
+
+TEST_CASE("Closed loop: a corridor with bends", "[posix][closed_loop]") {
+  const char* rows[] = {
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@..........@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@.......................................@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@..........@@@@@@@@@@",
+      "@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@@",
+  };
+  check_round_trip(text_world(rows, 30), {5, 3}, {35, 26});
+}
+
+TEST_CASE("Closed loop: clutter", "[posix][closed_loop]") {
+  GridMap m = bordered(random_blocks_map(60, 60, 0.0, 1));
+  for (const auto& [x0, y0] : std::vector<std::pair<int, int>>{{14, 8}, {32, 14}, {10, 30}, {30, 34}, {44, 26}, {20, 46}, {44, 46}}) {
+    for (int y = y0; y < y0 + 5; ++y)
+      for (int x = x0; x < x0 + 5; ++x) m.blocked[static_cast<std::size_t>(y) * 60 + x] = 1;
+  }
+  check_round_trip(m, {4, 4}, {55, 55});
+}
+
+TEST_CASE("Closed loop: a dead end between start and goal", "[posix][closed_loop]") {
+  // A cup open towards the start: the straight line to G runs into it.
+  GridMap m = bordered(random_blocks_map(60, 60, 0.0, 1));
+  for (int x = 18; x <= 42; ++x) m.blocked[static_cast<std::size_t>(40) * 60 + x] = 1;  // bottom
+  for (int y = 18; y <= 40; ++y) {
+    m.blocked[static_cast<std::size_t>(y) * 60 + 18] = 1;
+    m.blocked[static_cast<std::size_t>(y) * 60 + 42] = 1;
+  }
+  check_round_trip(m, {30, 8}, {30, 54});
+}
+
+TEST_CASE("Real time: the loop holds its 0.1 s period", "[posix][closed_loop][realtime]") {
+  GridMap m = bordered(random_blocks_map(40, 30, 0.0, 1));
+  ExperimentOptions options;
+  options.realtime = true;
+  options.legs = 1;
+  const ExperimentReport r = run_experiment(m, {5, 15}, {20, 15}, options);  // about 1.5 m: a few seconds
+  REQUIRE(r.status == "reached");
+  INFO("worst period jitter " << r.period_jitter_us_max << " us over " << r.ticks << " ticks");
+  CHECK(r.ticks >= 20);
+  CHECK(r.overruns == 0);
+  CHECK(r.period_jitter_us_max < 20000.0);  // a shared 2-core machine: deadlines met within 20 ms
+}
