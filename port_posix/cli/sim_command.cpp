@@ -1,5 +1,7 @@
 // safepath sim: a simulated Pioneer 2 that P2OS clients (ARIA, the safepath
 // firmware) connect to over TCP (MobileSim style, port 8101) or a pty.
+#include <arpa/inet.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -106,7 +108,7 @@ int run_sim_command(int argc, char** argv) {
   if (!args.error().empty()) return usage_error(args.error());
   const auto colon = listen.rfind(':');
   unsigned long tcp_port = 0;
-  if (colon == std::string::npos || !parse_unsigned(listen.substr(colon + 1), tcp_port) || tcp_port < 1 || tcp_port > 65535) {
+  if (colon == std::string::npos || !parse_unsigned(listen.substr(colon + 1), tcp_port) || tcp_port > 65535) {
     return usage_error("--listen needs HOST:PORT");
   }
   if (query.map_path.empty()) query.map_path = SAFEPATH_WORLDS_DIR "/office.map";
@@ -144,7 +146,10 @@ int run_sim_command(int argc, char** argv) {
     std::fprintf(stderr, "safepath sim: %s\n", server.error.c_str());
     return kExitUsage;
   }
-  std::printf("safepath sim: listening on %s\n", listen.c_str());
+  sockaddr_in bound{};
+  socklen_t bound_size = sizeof bound;
+  getsockname(server.fd, reinterpret_cast<sockaddr*>(&bound), &bound_size);  // the real port when 0 was asked
+  std::printf("safepath sim: listening on %s:%u\n", listen.substr(0, colon).c_str(), static_cast<unsigned>(ntohs(bound.sin_port)));
   std::fflush(stdout);
   while (!g_stop) {
     pollfd p{server.fd, POLLIN, 0};
