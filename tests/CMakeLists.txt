@@ -11,6 +11,7 @@ add_executable(safepath_tests
   port_posix/test_grid_map.cpp
   port_posix/test_exploration.cpp
   hal/test_p2os_packet.cpp
+  hal/test_p2os_client.cpp
   port_posix/test_robot_sim.cpp
   port_posix/test_closed_loop.cpp
   core/test_occupancy_grid.cpp

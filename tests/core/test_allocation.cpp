@@ -7,6 +7,7 @@
 #include <new>
 
 #include "core/grid_explorer.h"
+#include "core/navigator.h"
 #include "core/planner.h"
 #include "port_posix/maps/map_generators.h"
 
@@ -129,5 +130,37 @@ TEST_CASE("On-line decisions (observe, re-plan, step) allocate nothing", "[core]
   }
   CHECK(position == goal);
   CHECK(decisions > 100);
+  CHECK(allocations == 0);
+}
+
+namespace {
+safepath::Navigator<100, 100> g_navigator;
+}
+
+TEST_CASE("Navigator ticks (map, plan, follow) allocate nothing", "[core][allocation][navigator]") {
+  using namespace safepath;
+  REQUIRE(g_navigator.configure(NavigatorConfig{}) == ParamCheck::ok);
+  g_navigator.set_origin(GridPose{0.55, 0.55, 0.0});
+  g_navigator.set_goal(Cell{80, 80});
+  static hal::SonarMount mounts[16];
+  for (int d = 0; d < 16; ++d) mounts[d] = {0, 0, static_cast<std::int16_t>(d * 22 - 170)};
+  static hal::SonarReading readings[16];
+  long allocations = 0;
+  for (int tick = 0; tick < 50; ++tick) {
+    for (int d = 0; d < 16; ++d) readings[d] = {static_cast<std::uint8_t>(d), static_cast<std::uint16_t>(600 + 40 * d), 0, true};
+    NavigatorInput in;
+    in.link_up = true;
+    in.drive.odometry.x_mm = 20.0 * tick;
+    in.readings = readings;
+    in.reading_count = 16;
+    in.mounts = mounts;
+    in.mount_count = 16;
+    g_allocations = 0;
+    g_counting = true;
+    const NavigatorOutput out = g_navigator.tick(in);
+    g_counting = false;
+    allocations += g_allocations.load();
+    REQUIRE(out.state != NavigatorState::fault);
+  }
   CHECK(allocations == 0);
 }
