@@ -69,6 +69,18 @@ inline float pow2_negative(std::uint32_t shift) {
   return result;
 }
 
+// Normalise r * 2^exponent for r a positive normal float (no zero check:
+// the sweep's sums are >= 1 by construction).
+inline ExtFloat ext_normalise_positive(float r, std::int32_t exponent) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &r, sizeof bits);
+  ExtFloat result;
+  result.exponent = exponent + static_cast<std::int32_t>(bits >> 23) - 127;
+  bits = (bits & 0x007FFFFFu) | (127u << 23);
+  std::memcpy(&result.mantissa, &bits, sizeof bits);
+  return result;
+}
+
 // Normalise r * 2^exponent with r a positive normal float.
 inline ExtFloat ext_normalise(float r, std::int32_t exponent) {
   ExtFloat result = ExtFloat::from_float(r);

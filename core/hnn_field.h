@@ -98,7 +98,7 @@ class HnnField {
           lanes::load(mantissa_ + below) * lanes::scaled_pow2_negative(top4 - e_below, rows.below_fraction);
       const float sum = lanes::horizontal_sum(terms);
       const ExtFloat& coefficient = coefficient_[coefficient_slot(dist_sq[i])];
-      const ExtFloat updated = ext_normalise(sum * coefficient.mantissa, top + coefficient.exponent);
+      const ExtFloat updated = ext_normalise_positive(sum * coefficient.mantissa, top + coefficient.exponent);
       if (TrackRise) {
         const ExtFloat old{mantissa_[i], exponent_[i]};
         if (!ext_less(old, updated)) continue;
