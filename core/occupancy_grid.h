@@ -43,21 +43,9 @@ class HimmGrid {
   template <typename OnChange>
   void update(double sx, double sy, double axis_rad, double range_cells, double limit_cells, OnChange&& on_change) {
     const bool echo = range_cells < limit_cells;
-    const double reach = echo ? range_cells : limit_cells;
+    if (!clear_ray(sx, sy, axis_rad, echo ? range_cells : limit_cells, on_change)) return;
     const double dx = std::cos(axis_rad);
     const double dy = std::sin(axis_rad);
-    // Walk the axis in half-cell steps, once per cell.
-    int last_x = -1, last_y = -1;
-    const int steps = static_cast<int>(std::ceil(reach * 2.0));
-    for (int s = 0; s < steps && s < static_cast<int>(2 * kMaxTouched); ++s) {
-      const int x = static_cast<int>(std::floor(sx + dx * s * 0.5));
-      const int y = static_cast<int>(std::floor(sy + dy * s * 0.5));
-      if (x == last_x && y == last_y) continue;
-      last_x = x;
-      last_y = y;
-      if (!inside(x, y)) return;
-      lower(x, y, on_change);
-    }
     if (!echo) return;
     // The echo comes from the obstacle's surface; the occupied cell lies
     // just beyond it (half a cell), not in the free cell before it.
@@ -66,9 +54,10 @@ class HimmGrid {
     if (inside(hx, hy)) raise(hx, hy, on_change);
   }
 
-  // Lowers every cell along a ray up to `length_cells` (no increment).
+  // Lowers every cell along a ray up to `length_cells` (no increment);
+  // false when the ray left the grid.
   template <typename OnChange>
-  void clear_ray(double sx, double sy, double axis_rad, double length_cells, OnChange&& on_change) {
+  bool clear_ray(double sx, double sy, double axis_rad, double length_cells, OnChange&& on_change) {
     const double dx = std::cos(axis_rad);
     const double dy = std::sin(axis_rad);
     int last_x = -1, last_y = -1;
@@ -79,9 +68,10 @@ class HimmGrid {
       if (x == last_x && y == last_y) continue;
       last_x = x;
       last_y = y;
-      if (!inside(x, y)) return;
+      if (!inside(x, y)) return false;
       lower(x, y, on_change);
     }
+    return true;
   }
 
   // The robot stands here: its cells are free whatever the sonar said.

@@ -9,15 +9,13 @@
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/plan_options.h"
+#include "port_posix/cli/stop_signal.h"
 #include "port_posix/firmware/robot_firmware.h"
 #include "port_posix/serial/fd_serial.h"
 #include "port_posix/serial/posix_clock.h"
 
 namespace safepath::posix {
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 void print_run_help(std::FILE* out) {
   std::fprintf(out,
@@ -65,7 +63,7 @@ int run_loop(hal::SerialPort& port, const NavigatorConfig& config, Cell start, C
   std::uint32_t overruns = 0;
   std::uint64_t tick = 0;
   NavigatorState state = NavigatorState::navigating;
-  while (!g_stop) {
+  while (!g_stop_requested) {
     const std::uint64_t deadline = tick * kTickPeriodUs;
     clock.wait_until_us(t0 + deadline);
     const TickRecord r = firmware->tick(deadline);
@@ -157,9 +155,7 @@ int run_run_command(int argc, char** argv) {
     std::fprintf(stderr, "safepath run: cannot write %s\n", csv_path.c_str());
     return kExitUsage;
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGPIPE, SIG_IGN);
+  install_stop_handlers();
   const int code = size.x <= 128 && size.y <= 128 ? run_loop<128, 128>(port, config, query.start, query.goal, csv, max_time_s)
                                                   : run_loop<512, 512>(port, config, query.start, query.goal, csv, max_time_s);
   if (csv != stdout) std::fclose(csv);

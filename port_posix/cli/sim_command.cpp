@@ -13,15 +13,13 @@
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/plan_options.h"
+#include "port_posix/cli/stop_signal.h"
 #include "port_posix/p2sim/robot_sim.h"
 #include "port_posix/serial/fd_serial.h"
 #include "port_posix/serial/posix_clock.h"
 
 namespace safepath::posix {
 namespace {
-
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
 
 void print_sim_help(std::FILE* out) {
   std::fprintf(out,
@@ -53,7 +51,7 @@ void serve(FdSerialPort& port, RobotSim& sim, bool hang_up_on_close) {
   std::uint64_t next = 0;
   std::uint8_t buffer[4096];
   sim.reset_link();
-  while (!g_stop) {
+  while (!g_stop_requested) {
     next += 10000;
     clock.wait_until_us(t0 + next);
     const hal::SerialResult r = port.read(buffer, sizeof buffer);
@@ -124,9 +122,7 @@ int run_sim_command(int argc, char** argv) {
   if (s.x < 0 || s.y < 0 || s.x >= world.width || s.y >= world.height || world.is_blocked(s.x, s.y)) {
     return usage_error("--start must be a free cell inside the world");
   }
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  std::signal(SIGPIPE, SIG_IGN);
+  install_stop_handlers();
   RobotSim sim(world, config, TruePose{(s.x + 0.5) * config.resolution_m, world.height * config.resolution_m - (s.y + 0.5) * config.resolution_m, 0.0});
   if (use_pty) {
     const OpenResult pty = open_pty_master();
@@ -151,7 +147,7 @@ int run_sim_command(int argc, char** argv) {
   getsockname(server.fd, reinterpret_cast<sockaddr*>(&bound), &bound_size);  // the real port when 0 was asked
   std::printf("safepath sim: listening on %s:%u\n", listen.substr(0, colon).c_str(), static_cast<unsigned>(ntohs(bound.sin_port)));
   std::fflush(stdout);
-  while (!g_stop) {
+  while (!g_stop_requested) {
     pollfd p{server.fd, POLLIN, 0};
     if (poll(&p, 1, 200) <= 0) continue;
     const int client = accept4(server.fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
