@@ -51,6 +51,7 @@ class ConstrainedDistance {
       }
     }
     max_class_ = class_[order_[order_count_ - 1]];
+    interleave_classes();
     return order_count_;
   }
 
@@ -62,6 +63,31 @@ class ConstrainedDistance {
   Index max_class() const { return max_class_; }
 
  private:
+  // Within a class the order is free (all its cells lie at one distance from
+  // the target). The BFS lists neighbouring cells one after the other, so
+  // each sweep update would read the value the previous update just wrote
+  // (a store-forwarding stall). Taking every other cell first keeps
+  // consecutive updates apart. Classes larger than the scratch keep the BFS
+  // order; the sweep is correct either way.
+  void interleave_classes() {
+    std::size_t begin = 1;  // order_[0] is the target
+    while (begin < order_count_) {
+      const Index k = class_[order_[begin]];
+      std::size_t end = begin;
+      while (end < order_count_ && class_[order_[end]] == k) ++end;
+      const std::size_t size = end - begin;
+      if (size > 2 && size <= kScratch) {
+        std::size_t n = 0;
+        for (std::size_t q = begin; q < end; q += 2) scratch_[n++] = order_[q];
+        for (std::size_t q = begin + 1; q < end; q += 2) scratch_[n++] = order_[q];
+        for (std::size_t q = 0; q < size; ++q) order_[begin + q] = scratch_[q];
+      }
+      begin = end;
+    }
+  }
+
+  static constexpr std::size_t kScratch = 4 * static_cast<std::size_t>(W + H);
+  Index scratch_[kScratch] = {};
   Index order_[Shape::kCells] = {};
   Index class_[Shape::kPaddedCells] = {};
   std::size_t order_count_ = 0;

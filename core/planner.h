@@ -258,6 +258,9 @@ class Planner {
   bool ascent_failed() const { return ascent_failed_; }
   std::size_t reachable_count() const { return cdt_.reachable_count(); }
 
+  // The CDTGSIM sweep order (target first); valid after prepare().
+  Cell sweep_order_cell(std::size_t q) const { return Shape::cell(cdt_.order()[q]); }
+
   bool blocked(Cell c) const { return !contains(c) || (flags_[Shape::index(c)] & cell_flag::kBlocked); }
   bool reachable(Cell c) const { return contains(c) && cdt_.reachable(Shape::index(c)); }
   Index cdt_class(Cell c) const { return cdt_.class_of(Shape::index(c)); }

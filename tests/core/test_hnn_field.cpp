@@ -31,8 +31,22 @@ void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool 
     const PlanStatus status = planner->plan(start, goal, budget);
     REQUIRE(status != PlanStatus::bad_params);
     if (status != PlanStatus::ok) continue;  // no sweeps run without a path
+    // The reference sweeps in the planner's order, after checking that it
+    // is a CDT order: every reachable cell once, by non-decreasing BFS class.
+    std::vector<int> bfs_order;
+    const auto dist = test::bfs4(map, goal.x, goal.y, &bfs_order);
+    REQUIRE(planner->reachable_count() == bfs_order.size());
     std::vector<int> order;
-    test::bfs4(map, goal.x, goal.y, &order);
+    std::vector<char> seen(dist.size(), 0);
+    for (std::size_t q = 0; q < planner->reachable_count(); ++q) {
+      const Cell c = planner->sweep_order_cell(q);
+      const int i = c.y * 18 + c.x;
+      REQUIRE(dist[static_cast<std::size_t>(i)] >= 0);
+      REQUIRE_FALSE(seen[static_cast<std::size_t>(i)]);
+      seen[static_cast<std::size_t>(i)] = 1;
+      if (!order.empty()) REQUIRE(dist[static_cast<std::size_t>(order.back())] <= dist[static_cast<std::size_t>(i)]);
+      order.push_back(i);
+    }
     test::ReferenceParams rp;
     rp.ks = ks;
     rp.dsafe = dsafe;
