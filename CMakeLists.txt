@@ -11,11 +11,15 @@ option(SAFEPATH_BUILD_TESTS "Build the host test suite (needs Debian's catch2)" 
 option(SAFEPATH_REQUIRE_TESTS "Fail configuration when Catch2 is missing" OFF)
 option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
 
-# x86-64-v2 (SSE4.2, every x86-64 CPU since about 2009) gives the sweep's
-# four-lane integer min/max single instructions. Override with
-# -DSAFEPATH_HOST_ARCH=native, or set it empty for the plain x86-64 baseline.
+# Host builds run where they are built (the CLI, the tests, the benchmarks),
+# so they use the build machine's instruction set: the sweep's four-lane
+# integer min/max need SSE4.1 and the map passes vectorise wider with AVX2.
+# For a binary to copy to other x86-64 machines use
+# -DSAFEPATH_HOST_ARCH=x86-64-v2 (SSE4.2), or empty for the plain baseline.
+# Results are bit-identical whatever the choice (-ffp-contract=off, fixed
+# lane order).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(SAFEPATH_HOST_ARCH "x86-64-v2" CACHE STRING "-march for host builds (empty: compiler default)")
+  set(SAFEPATH_HOST_ARCH "native" CACHE STRING "-march for host builds (empty: compiler default)")
   if(SAFEPATH_HOST_ARCH)
     add_compile_options(-march=${SAFEPATH_HOST_ARCH})
   endif()

@@ -40,7 +40,12 @@ class ConstrainedDistance {
     class_[target] = 0;
     order_[order_count_++] = target;
     // Every free cell enters the queue at most once: the loop is bounded by W*H.
+    std::size_t class_end = 1;  // the queue holds all of the next class once head reaches this
     for (std::size_t head = 0; head < order_count_; ++head) {
+      if (head == class_end) {
+        interleave(head, order_count_);
+        class_end = order_count_;
+      }
       const Index cell = order_[head];
       const Index next_class = static_cast<Index>(class_[cell] + 1);
       for (int direction = 0; direction < kOrthogonalCount; ++direction) {
@@ -51,7 +56,6 @@ class ConstrainedDistance {
       }
     }
     max_class_ = class_[order_[order_count_ - 1]];
-    interleave_classes();
     return order_count_;
   }
 
@@ -67,23 +71,16 @@ class ConstrainedDistance {
   // the target). The BFS lists neighbouring cells one after the other, so
   // each sweep update would read the value the previous update just wrote
   // (a store-forwarding stall). Taking every other cell first keeps
-  // consecutive updates apart. Classes larger than the scratch keep the BFS
-  // order; the sweep is correct either way.
-  void interleave_classes() {
-    std::size_t begin = 1;  // order_[0] is the target
-    while (begin < order_count_) {
-      const Index k = class_[order_[begin]];
-      std::size_t end = begin;
-      while (end < order_count_ && class_[order_[end]] == k) ++end;
-      const std::size_t size = end - begin;
-      if (size > 2 && size <= kScratch) {
-        std::size_t n = 0;
-        for (std::size_t q = begin; q < end; q += 2) scratch_[n++] = order_[q];
-        for (std::size_t q = begin + 1; q < end; q += 2) scratch_[n++] = order_[q];
-        for (std::size_t q = 0; q < size; ++q) order_[begin + q] = scratch_[q];
-      }
-      begin = end;
-    }
+  // consecutive updates apart; it is done as each class becomes complete in
+  // the queue. Classes larger than the scratch keep the BFS order; the sweep
+  // is correct either way.
+  void interleave(std::size_t begin, std::size_t end) {
+    const std::size_t size = end - begin;
+    if (size <= 2 || size > kScratch) return;
+    std::size_t n = 0;
+    for (std::size_t q = begin; q < end; q += 2) scratch_[n++] = order_[q];
+    for (std::size_t q = begin + 1; q < end; q += 2) scratch_[n++] = order_[q];
+    for (std::size_t q = 0; q < size; ++q) order_[begin + q] = scratch_[q];
   }
 
   static constexpr std::size_t kScratch = 4 * static_cast<std::size_t>(W + H);

@@ -20,6 +20,9 @@ struct FollowerConfig {
   double turn_gain_per_s = 1.5;            // rotation rate per radian of heading error
   double max_turn_deg_s = 60.0;
   double goal_tolerance_m = 0.15;
+  // A goal closer to a wall than the robot can get (the stop margin holds it
+  // back) counts as reached within this distance.
+  double blocked_goal_tolerance_m = 0.3;
   double goal_slowdown_gain_per_s = 1.0;   // near the goal: v <= gain * distance
 };
 
@@ -46,6 +49,10 @@ inline FollowerCommand follow(const GridPose& pose, double target_x_m, double ta
   if (turn_deg_s < -c.max_turn_deg_s) turn_deg_s = -c.max_turn_deg_s;
   double speed = 0.0;
   if (std::fabs(error) < c.turn_in_place_rad) {
+    if (free_mm <= c.stop_margin_mm && to_goal <= c.blocked_goal_tolerance_m) {
+      out.arrived = true;  // as close as the wall ahead allows
+      return out;
+    }
     speed = c.free_distance_gain_per_s * (free_mm - c.stop_margin_mm);
     const double near_goal = c.goal_slowdown_gain_per_s * to_goal * 1000.0;
     if (speed > near_goal) speed = near_goal;

@@ -45,6 +45,10 @@ struct NavigatorConfig {
   // giving up.
   std::uint32_t no_path_patience_ticks = 60;
   std::int16_t search_turn_deg_s = 30;
+  // Half-way through that search, forget what was mapped within this radius
+  // (sonar artefacts can box the robot in); turning in place re-maps it
+  // from fresh readings before the robot moves again.
+  double forget_radius_m = 1.0;
   HimmConfig himm{};
   FollowerConfig follower{};
   HnnParams hnn{};                  // robot_radius_cells is set from robot_radius_mm
@@ -125,6 +129,8 @@ class Navigator {
   double free_ahead_mm() const { return free_ahead_mm(nullptr, 0); }
 
  private:
+  double res_m() const { return config_.resolution_m; }
+
   static bool contact(const hal::DriveState& d) {
     return d.left_stalled || d.right_stalled || d.front_bumpers != 0 || d.rear_bumpers != 0;
   }
@@ -191,7 +197,12 @@ class Navigator {
     out.plan_status = status;
     out.sweeps = planner_.last_sweeps().sweeps_run;
     if (status != PlanStatus::ok) {
-      if (++failed_ticks_ >= config_.no_path_patience_ticks) {
+      ++failed_ticks_;
+      if (failed_ticks_ == config_.no_path_patience_ticks / 2) {
+        const auto on_change = [this](int x, int y) { planner_.set_obstacle(Cell{x, y}, himm_.occupied(x, y)); };
+        himm_.clear_disc(pose_.x_m / res_m(), pose_.y_m / res_m(), config_.forget_radius_m / res_m(), on_change);
+      }
+      if (failed_ticks_ >= config_.no_path_patience_ticks) {
         state_ = NavigatorState::no_path;
       } else {
         out.rotation_deg_s = config_.search_turn_deg_s;

@@ -26,8 +26,10 @@ void print_demo_help(std::FILE* out) {
                "                     10 m x 10 m office)\n"
                "  --resolution M     metres per cell (default 0.1)\n"
                "  --start X,Y        start cell S (default 5,5)\n"
-               "  --goal X,Y         goal cell G (default 94,94)\n"
+               "  --goal X,Y         goal cell G (default 88,78)\n"
                "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as possible)\n"
+               "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"
+               "  --himm-threshold T HIMM certainty from which a cell is an obstacle (default 8)\n"
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"
                "  --json             print the summary as one JSON object\n"
@@ -71,6 +73,17 @@ int run_demo_command(int argc, char** argv) {
       if (!parse_double(value, options.resolution_m) || options.resolution_m < 0.02 || options.resolution_m > 1.0) {
         args.fail("--resolution needs metres per cell from 0.02 to 1");
       }
+    } else if (option == "--margin-mm") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_double(value, options.navigator.clearance_margin_mm) || options.navigator.clearance_margin_mm < 0 ||
+          options.navigator.clearance_margin_mm > 500) {
+        args.fail("--margin-mm needs 0 to 500");
+      }
+    } else if (option == "--himm-threshold") {
+      unsigned long t = 0;
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, t) || t < 1 || t > 15) args.fail("--himm-threshold needs 1 to 15");
+      options.navigator.himm.obstacle_threshold = static_cast<std::uint8_t>(t);
     } else if (option == "--realtime") {
       options.realtime = true;
     } else if (option == "--svg") {
@@ -86,7 +99,7 @@ int run_demo_command(int argc, char** argv) {
   if (!args.error().empty()) return usage_error(args.error());
   if (query.map_path.empty()) query.map_path = SAFEPATH_WORLDS_DIR "/office.map";
   if (!query.have_start) query.start = {5, 5};
-  if (!query.have_goal) query.goal = {94, 94};
+  if (!query.have_goal) query.goal = {88, 78};
   map_options.max_width = map_options.max_height = 512;
   const MapLoadResult loaded = load_map_file(query.map_path, map_options);
   if (!loaded.ok) {

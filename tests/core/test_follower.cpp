@@ -39,3 +39,9 @@ TEST_CASE("Follower: stops at the goal within the tolerance and slows down befor
   CHECK_FALSE(near.arrived);
   CHECK(near.translation_mm_s <= 200);  // 1.0 /s * 200 mm
 }
+
+TEST_CASE("Follower: a goal the wall ahead keeps out of reach counts as reached within 0.3 m", "[core][follower]") {
+  const FollowerConfig c;
+  CHECK(follow(GridPose{1.0, 1.0, 0.0}, 1.2, 1.0, 1.2, 1.0, 200, c).arrived);
+  CHECK_FALSE(follow(GridPose{1.0, 1.0, 0.0}, 1.5, 1.0, 1.5, 1.0, 200, c).arrived);  // too far: keep trying
+}

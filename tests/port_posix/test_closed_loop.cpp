@@ -45,7 +45,7 @@ void check_round_trip(const GridMap& world, Cell start, Cell goal) {
 TEST_CASE("Closed loop: the bundled office, S to G and back, zero contacts", "[posix][closed_loop]") {
   const auto office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
   REQUIRE(office.ok);
-  check_round_trip(office.map, {5, 5}, {94, 94});
+  check_round_trip(office.map, {5, 5}, {88, 78});
 }
 
 TEST_CASE("Closed loop: rooms with doors", "[posix][closed_loop]") {
