@@ -21,13 +21,15 @@ target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAK
                                                   SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
 target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2WithMain)
 target_compile_options(safepath_tests PRIVATE ${SAFEPATH_WARNINGS})
-catch_discover_tests(safepath_tests)
+# --warn NoTests: a test name CTest mangles (a ";" splits it) must fail, not
+# pass by running nothing.
+catch_discover_tests(safepath_tests EXTRA_ARGS --warn NoTests)
 
 # Global operator new / malloc are replaced here, so this test has its own binary.
 add_executable(safepath_allocation_tests core/test_allocation.cpp)
 target_link_libraries(safepath_allocation_tests PRIVATE safepath_posix Catch2::Catch2WithMain)
 target_compile_options(safepath_allocation_tests PRIVATE ${SAFEPATH_WARNINGS})
-catch_discover_tests(safepath_allocation_tests)
+catch_discover_tests(safepath_allocation_tests EXTRA_ARGS --warn NoTests)
 
 # The CLI as a user runs it: exit codes, one-line errors, outputs.
 set(CLI_CASE ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_cli_case.sh)

@@ -9,7 +9,7 @@
 
 using namespace safepath;
 
-TEST_CASE("CDT classes equal an independent 4-connected BFS; unreachable cells are known", "[core][cdt]") {
+TEST_CASE("CDT classes equal an independent 4-connected BFS, unreachable cells are known", "[core][cdt]") {
   auto planner = std::make_unique<Planner<48, 48>>();
   for (std::uint32_t seed = 1; seed <= 80; ++seed) {
     const auto map = seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);

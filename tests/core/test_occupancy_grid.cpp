@@ -36,7 +36,7 @@ TEST_CASE("HIMM growth-rate operator adds half of each neighbour and clips at 15
   CHECK(g.certainty(10, 10) == 15);
 }
 
-TEST_CASE("HIMM: readings at or beyond the limit clear but mark nothing; the robot's cells stay free", "[core][himm]") {
+TEST_CASE("HIMM: readings at or beyond the limit clear but mark nothing, the robot's cells stay free", "[core][himm]") {
   HimmGrid<30, 10> g;
   int flips = 0;
   auto count = [&flips](int, int) { ++flips; };

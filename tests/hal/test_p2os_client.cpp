@@ -28,7 +28,7 @@ void robot_sends(posix::MemorySerialPair& link, PacketWriter& w) {
 
 }  // namespace
 
-TEST_CASE("Client handshake: SYNC0, SYNC1, SYNC2, then OPEN with an argument; ENABLE and SONAR on the first SIP",
+TEST_CASE("Client handshake: SYNC0, SYNC1, SYNC2, then OPEN with an argument, ENABLE and SONAR on the first SIP",
           "[hal][p2os][client]") {
   posix::MemorySerialPair link;
   P2osClient client(link.a, kP2dx);
@@ -67,7 +67,7 @@ TEST_CASE("Client handshake: SYNC0, SYNC1, SYNC2, then OPEN with an argument; EN
   CHECK(sent[1].type == command::kSonar);
 }
 
-TEST_CASE("Client handshake: no reply within 1 s restarts at SYNC0; a SIP during SYNC means a stale open robot",
+TEST_CASE("Client handshake: no reply within 1 s restarts at SYNC0, a SIP during SYNC means a stale open robot",
           "[hal][p2os][client]") {
   posix::MemorySerialPair link;
   P2osClient client(link.a, kP2dx);

@@ -76,7 +76,7 @@ TEST_CASE("Exploration: no local maximum in any decision, goal reached iff reach
   CHECK(decisions > 20000);
 }
 
-TEST_CASE("Line-of-sight sensing: a wall hides what is behind it; disc sensing does not", "[posix][explore]") {
+TEST_CASE("Line-of-sight sensing: a wall hides what is behind it, disc sensing does not", "[posix][explore]") {
   GridMap world = random_blocks_map(21, 21, 0.0, 1);
   for (int y = 0; y < 21; ++y) world.blocked[static_cast<std::size_t>(y) * 21 + 12] = 1;  // wall at x = 12
   world.blocked[static_cast<std::size_t>(10) * 21 + 15] = 1;                               // hidden obstacle

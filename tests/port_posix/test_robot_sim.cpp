@@ -104,7 +104,7 @@ TEST_CASE("The client connects to the simulator, enables motors and receives SIP
   for (std::size_t i = 0; i < count; ++i) CHECK(readings[i].range_mm > 4000);
 }
 
-TEST_CASE("Driving through the client moves the simulated robot; odometry follows it", "[posix][sim][p2os]") {
+TEST_CASE("Driving through the client moves the simulated robot, odometry follows it", "[posix][sim][p2os]") {
   Rig rig({3.0, 5.0, 0.5});
   rig.client.connect(0);
   rig.run_for(1000000);
@@ -125,7 +125,7 @@ TEST_CASE("Driving through the client moves the simulated robot; odometry follow
   CHECK(rig.sim.contacts() == 0);
 }
 
-TEST_CASE("Simulator watchdog stops the robot after 2 s of silence; the client reports a lost link", "[posix][sim][p2os]") {
+TEST_CASE("Simulator watchdog stops the robot after 2 s of silence, the client reports a lost link", "[posix][sim][p2os]") {
   Rig rig;
   rig.client.connect(0);
   rig.run_for(1000000);
