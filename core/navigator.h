@@ -14,8 +14,7 @@
 #include "core/grid_pose.h"
 #include "core/occupancy_grid.h"
 #include "core/planner.h"
-#include "hal/drive.h"
-#include "hal/sonar.h"
+#include "core/robot_data.h"
 
 namespace safepath {
 
@@ -58,10 +57,10 @@ struct NavigatorConfig {
 struct NavigatorInput {
   std::uint64_t now_us = 0;
   bool link_up = false;
-  hal::DriveState drive{};
-  const hal::SonarReading* readings = nullptr;
+  DriveState drive{};
+  const SonarReading* readings = nullptr;
   std::size_t reading_count = 0;
-  const hal::SonarMount* mounts = nullptr;
+  const SonarMount* mounts = nullptr;
   std::size_t mount_count = 0;
 };
 
@@ -131,7 +130,7 @@ class Navigator {
  private:
   double res_m() const { return config_.resolution_m; }
 
-  static bool contact(const hal::DriveState& d) {
+  static bool contact(const DriveState& d) {
     return d.left_stalled || d.right_stalled || d.front_bumpers != 0 || d.rear_bumpers != 0;
   }
 
@@ -146,9 +145,9 @@ class Navigator {
     const double lx = fy, ly = -fx;                                                    // left (y-down frame)
     const std::size_t n = in.reading_count < kMaxReadingsPerTick ? in.reading_count : kMaxReadingsPerTick;
     for (std::size_t k = 0; k < n; ++k) {
-      const hal::SonarReading& r = in.readings[k];
+      const SonarReading& r = in.readings[k];
       if (!r.valid || r.disc >= in.mount_count || r.disc >= kMaxDiscs) continue;
-      const hal::SonarMount& m = in.mounts[r.disc];
+      const SonarMount& m = in.mounts[r.disc];
       last_range_mm_[r.disc] = r.range_mm;
       const double sx = pose_.x_m + (m.x_mm * fx + m.y_mm * lx) * 1e-3;
       const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
@@ -174,7 +173,7 @@ class Navigator {
   }
 
   // Smallest recent range of the discs facing within 35 degrees of forward.
-  double free_ahead_mm(const hal::SonarMount* mounts, std::size_t count) const {
+  double free_ahead_mm(const SonarMount* mounts, std::size_t count) const {
     if (!mounts) {
       mounts = mounts_;
       count = mount_count_;
@@ -251,7 +250,7 @@ class Navigator {
   NavigatorState state_ = NavigatorState::idle;
   std::uint32_t failed_ticks_ = 0;
   double last_range_mm_[kMaxDiscs] = {};
-  const hal::SonarMount* mounts_ = nullptr;
+  const SonarMount* mounts_ = nullptr;
   std::size_t mount_count_ = 0;
 };
 

@@ -3,27 +3,12 @@
 
 #include <cstdint>
 
+#include "core/robot_data.h"
+
 namespace safepath::hal {
 
-// Odometry in the robot's own world frame: x forward at start, y left,
-// theta counter-clockwise.
-struct Pose {
-  double x_mm = 0.0;
-  double y_mm = 0.0;
-  double theta_deg = 0.0;
-};
-
-struct DriveState {
-  Pose odometry;
-  std::int16_t left_mm_s = 0;
-  std::int16_t right_mm_s = 0;
-  bool left_stalled = false;
-  bool right_stalled = false;
-  std::uint8_t front_bumpers = 0;  // one bit per switch
-  std::uint8_t rear_bumpers = 0;
-  bool motors_enabled = false;
-  std::uint64_t time_us = 0;  // when this state was reported
-};
+using Pose = safepath::Pose;
+using DriveState = safepath::DriveState;
 
 enum class DriveStatus : unsigned char {
   ok,

@@ -4,26 +4,17 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/robot_data.h"
+
 namespace safepath::hal {
 
-struct SonarReading {
-  std::uint8_t disc = 0;      // 0-based disc number (0-15 on a Pioneer 2-DX)
-  std::uint16_t range_mm = 0;
-  std::uint64_t time_us = 0;  // when the reading arrived
-  bool valid = false;         // false: no echo decoded (range meaningless)
-};
+using SonarReading = safepath::SonarReading;
+using SonarMount = safepath::SonarMount;
 
 enum class SonarStatus : unsigned char {
   ok,
   no_data,        // connected, nothing new yet
   not_connected,  // the robot link is down
-};
-
-// Mounting of one disc in the robot frame (x forward, y left).
-struct SonarMount {
-  std::int16_t x_mm;
-  std::int16_t y_mm;
-  std::int16_t heading_deg;  // counter-clockwise from forward
 };
 
 class Sonar {

@@ -142,9 +142,9 @@ TEST_CASE("Navigator ticks (map, plan, follow) allocate nothing", "[core][alloca
   REQUIRE(g_navigator.configure(NavigatorConfig{}) == ParamCheck::ok);
   g_navigator.set_origin(GridPose{0.55, 0.55, 0.0});
   g_navigator.set_goal(Cell{80, 80});
-  static hal::SonarMount mounts[16];
+  static SonarMount mounts[16];
   for (int d = 0; d < 16; ++d) mounts[d] = {0, 0, static_cast<std::int16_t>(d * 22 - 170)};
-  static hal::SonarReading readings[16];
+  static SonarReading readings[16];
   long allocations = 0;
   for (int tick = 0; tick < 50; ++tick) {
     for (int d = 0; d < 16; ++d) readings[d] = {static_cast<std::uint8_t>(d), static_cast<std::uint16_t>(600 + 40 * d), 0, true};
