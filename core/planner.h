@@ -105,7 +105,7 @@ class Planner {
     f = obstacle ? static_cast<std::uint8_t>(f | cell_flag::kObstacle)
                  : static_cast<std::uint8_t>(f & ~cell_flag::kObstacle);
     map_dirty_ = true;
-    if (obstacle) field_stale_ = true;  // new obstacle: the old field is a super-solution
+    if (obstacle) field_stale_ = true;  // an added obstacle makes the old field a super-solution
     return true;
   }
   bool obstacle(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kObstacle); }

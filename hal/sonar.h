@@ -13,7 +13,7 @@ using SonarMount = safepath::SonarMount;
 
 enum class SonarStatus : unsigned char {
   ok,
-  no_data,        // connected, nothing new yet
+  no_data,        // connected, nothing since the last call
   not_connected,  // the robot link is down
 };
 
