@@ -125,7 +125,15 @@ class Navigator {
   const GridPose& pose() const { return pose_; }
   const Planner<W, H>& planner() const { return planner_; }
   const HimmGrid<W, H>& himm() const { return himm_; }
-  double free_ahead_mm() const { return free_ahead_mm(nullptr, 0); }
+  // Smallest recent range of the discs facing within 35 degrees of forward.
+  double free_ahead_mm() const {
+    double free_mm = 5000.0;
+    for (std::size_t d = 0; d < mount_count_ && d < kMaxDiscs; ++d) {
+      if (mounts_[d].heading_deg > 35 || mounts_[d].heading_deg < -35) continue;
+      if (last_range_mm_[d] < free_mm) free_mm = last_range_mm_[d];
+    }
+    return free_mm;
+  }
 
  private:
   double res_m() const { return config_.resolution_m; }
@@ -172,20 +180,6 @@ class Navigator {
     return changed;
   }
 
-  // Smallest recent range of the discs facing within 35 degrees of forward.
-  double free_ahead_mm(const SonarMount* mounts, std::size_t count) const {
-    if (!mounts) {
-      mounts = mounts_;
-      count = mount_count_;
-    }
-    double free_mm = 5000.0;
-    for (std::size_t d = 0; d < count && d < kMaxDiscs; ++d) {
-      if (mounts[d].heading_deg > 35 || mounts[d].heading_deg < -35) continue;
-      if (last_range_mm_[d] < free_mm) free_mm = last_range_mm_[d];
-    }
-    return free_mm;
-  }
-
   void act(NavigatorOutput& out) {
     const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
     const Cell start = nearest_unblocked(here);
@@ -214,7 +208,7 @@ class Navigator {
     const Cell target = planner_.path_cell(path.size() - 1 < ahead ? path.size() - 1 : ahead);
     const double res = config_.resolution_m;
     const FollowerCommand cmd = follow(pose_, (target.x + 0.5) * res, (target.y + 0.5) * res, (goal.x + 0.5) * res,
-                                       (goal.y + 0.5) * res, free_ahead_mm(nullptr, 0), config_.follower);
+                                       (goal.y + 0.5) * res, free_ahead_mm(), config_.follower);
     if (cmd.arrived) {
       state_ = NavigatorState::arrived;
       return;

@@ -95,7 +95,9 @@ class P2osClient final : public Sonar, public Drive {
   // Resets the robot's odometry to (0, 0, 0) (SETO); our pose follows.
   void reset_odometry(std::uint64_t now_us) {
     send_bare(command::kSetO, now_us);
-    odometry_.reset();
+    odometry_.restart_for_encoder_reset();
+    have_theta0_ = true;
+    theta0_raw_ = 0;  // the robot's new encoder frame is its pose at the reset
   }
   // Emergency stop that overrides deceleration.
   void emergency_stop(std::uint64_t now_us) {
@@ -111,6 +113,13 @@ class P2osClient final : public Sonar, public Drive {
     const std::int16_t packed = static_cast<std::int16_t>((static_cast<std::uint16_t>(static_cast<std::uint8_t>(l)) << 8) |
                                                           static_cast<std::uint8_t>(r));
     send_int(command::kVel2, packed, now_us_);
+    // The keep-alive resends VEL/RVEL: make them the same motion.
+    const double left = static_cast<double>(l) * params_.vel2_divisor_mm_s;
+    const double right = static_cast<double>(r) * params_.vel2_divisor_mm_s;
+    wanted_translation_ = sent_translation_ = static_cast<std::int16_t>(std::lround((left + right) / 2.0));
+    wanted_rotation_ = sent_rotation_ =
+        static_cast<std::int16_t>(std::lround((right - left) / 2.0 * params_.diff_conv_rad_s * 57.29577951308232));
+    last_motion_us_ = now_us_;
     return DriveStatus::ok;
   }
 

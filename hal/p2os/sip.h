@@ -78,7 +78,19 @@ inline void encode_sip(const Sip& sip, PacketWriter& w) {
 // (0, 0, 0) with the first SIP, from deltas only (as ARIA does).
 class OdometryUnwrapper {
  public:
+  // More than this many raw units between two SIPs (100 ms) is faster than
+  // any Pioneer drives: it is the jump of an encoder reset (SETO).
+  static constexpr std::int32_t kMaxStepUnits = 600;
+
   void reset() { have_first_ = false; }
+  // SETO was sent: restart the pose at 0 now; the first SIP whose raw
+  // position lies near the origin is taken as the robot's reset (the robot
+  // applies SETO a SIP or two later). A SETO within half a metre of the last
+  // reset cannot be told apart from motion and may be taken early.
+  void restart_for_encoder_reset() {
+    x_units_ = y_units_ = theta_units_ = 0;
+    reset_pending_ = true;
+  }
   // Returns the pose in raw units accumulated since the first SIP.
   void update(const Sip& sip) {
     if (!have_first_) {
@@ -88,12 +100,24 @@ class OdometryUnwrapper {
       last_theta_ = sip.theta_raw;
       return;
     }
-    x_units_ += wrap15(static_cast<std::int32_t>(sip.x_raw & 0x7FFF) - last_x_);
-    y_units_ += wrap15(static_cast<std::int32_t>(sip.y_raw & 0x7FFF) - last_y_);
+    const std::int32_t dx = wrap15(static_cast<std::int32_t>(sip.x_raw & 0x7FFF) - last_x_);
+    const std::int32_t dy = wrap15(static_cast<std::int32_t>(sip.y_raw & 0x7FFF) - last_y_);
     std::int32_t dtheta = static_cast<std::int32_t>(sip.theta_raw) - last_theta_;
     while (dtheta > 2048) dtheta -= 4096;
     while (dtheta < -2048) dtheta += 4096;
-    theta_units_ += dtheta;
+    const std::int32_t x15 = signed15(sip.x_raw), y15 = signed15(sip.y_raw);
+    const bool near_origin = x15 <= kMaxStepUnits && x15 >= -kMaxStepUnits && y15 <= kMaxStepUnits && y15 >= -kMaxStepUnits;
+    if (reset_pending_ && near_origin) {
+      // The encoders restarted: the raw values now are the motion since.
+      reset_pending_ = false;
+      x_units_ = x15;
+      y_units_ = y15;
+      theta_units_ = sip.theta_raw;
+    } else {
+      x_units_ += dx;
+      y_units_ += dy;
+      theta_units_ += dtheta;
+    }
     last_x_ = sip.x_raw & 0x7FFF;
     last_y_ = sip.y_raw & 0x7FFF;
     last_theta_ = sip.theta_raw;
@@ -104,12 +128,17 @@ class OdometryUnwrapper {
   std::int64_t theta_units() const { return theta_units_; }
 
  private:
+  static std::int32_t signed15(std::uint16_t raw) {
+    const std::int32_t v = raw & 0x7FFF;
+    return v >= 0x4000 ? v - 0x8000 : v;
+  }
   static std::int32_t wrap15(std::int32_t d) {
     if (d > 0x1000) d -= 0x8000;
     if (d < -0x1000) d += 0x8000;
     return d;
   }
   bool have_first_ = false;
+  bool reset_pending_ = false;
   std::int32_t last_x_ = 0;
   std::int32_t last_y_ = 0;
   std::int32_t last_theta_ = 0;

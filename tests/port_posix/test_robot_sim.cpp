@@ -227,3 +227,21 @@ TEST_CASE("Replaying stock ARIA command streams: each step is answered as the no
     }
   }
 }
+
+TEST_CASE("Client commands VEL2, E_STOP and SETO reach the simulated robot", "[posix][sim][p2os]") {
+  Rig rig;
+  rig.client.connect(0);
+  rig.run_for(1000000);
+  REQUIRE(rig.client.set_wheels(200, 200) == hal::DriveStatus::ok);  // VEL2: both wheels 200 mm/s
+  rig.run_for(2000000);
+  CHECK(rig.sim.speed_mm_s() == Approx(200.0));
+  CHECK(rig.client.set_wheels(5000, 0) == hal::DriveStatus::rejected);  // beyond a signed byte of 20 mm/s
+  rig.client.emergency_stop(rig.now_us);
+  rig.run_for(20000);
+  CHECK(rig.sim.speed_mm_s() == 0.0);  // at once, without deceleration
+  rig.run_for(500000);
+  CHECK(std::hypot(rig.client.state().odometry.x_mm, rig.client.state().odometry.y_mm) > 100.0);
+  rig.client.reset_odometry(rig.now_us);  // SETO: the robot's encoders restart here
+  rig.run_for(500000);
+  CHECK(std::hypot(rig.client.state().odometry.x_mm, rig.client.state().odometry.y_mm) < 1.0);
+}
