@@ -97,7 +97,7 @@ class P2osClient final : public Sonar, public Drive {
     send_bare(command::kSetO, now_us);
     odometry_.restart_for_encoder_reset();
     have_theta0_ = true;
-    theta0_raw_ = 0;  // the robot's new encoder frame is its pose at the reset
+    theta0_raw_ = 0;  // after SETO the encoder frame is the robot pose at the reset
   }
   // Emergency stop that overrides deceleration.
   void emergency_stop(std::uint64_t now_us) {
