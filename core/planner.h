@@ -233,7 +233,7 @@ class Planner {
     ascent_failed_ = false;
     if (!contains(start)) return PlanStatus::out_of_bounds;
     Index current = Shape::index(start);
-    if (!cdt_.reachable(current)) return PlanStatus::no_path;
+    if (!(flags_[current] & cell_flag::kReached)) return PlanStatus::no_path;
     path_.push(current);
     // Each step strictly raises x, so no cell repeats: at most W*H steps.
     for (std::size_t step = 0; step < Shape::kCells && current != goal_index_; ++step) {
@@ -262,8 +262,7 @@ class Planner {
   Cell sweep_order_cell(std::size_t q) const { return Shape::cell(cdt_.order()[q]); }
 
   bool blocked(Cell c) const { return !contains(c) || (flags_[Shape::index(c)] & cell_flag::kBlocked); }
-  bool reachable(Cell c) const { return contains(c) && cdt_.reachable(Shape::index(c)); }
-  Index cdt_class(Cell c) const { return cdt_.class_of(Shape::index(c)); }
+  bool reachable(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kReached); }
   ExtFloat potential(Cell c) const { return field_.potential(Shape::index(c)); }
   // Natural log of x; -infinity where x = 0 (obstacle or unreached).
   double log_potential(Cell c) const {
