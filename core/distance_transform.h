@@ -22,11 +22,16 @@ struct DistanceTransformTraits {
   using DistSq = std::conditional_t<kFitsU16, std::uint16_t, std::uint32_t>;
 };
 
-template <int W, int H>
+// DistSqT narrower than the traits' type saturates: a stored value equal to
+// its maximum means "at least that far" (compact planners use bytes).
+template <int W, int H, typename DistSqT = typename DistanceTransformTraits<W, H>::DistSq>
 class DistanceTransform {
  public:
   using Shape = GridShape<W, H>;
-  using DistSq = typename DistanceTransformTraits<W, H>::DistSq;
+  using DistSq = DistSqT;
+  static constexpr bool kSaturated = sizeof(DistSq) < sizeof(typename DistanceTransformTraits<W, H>::DistSq);
+  static_assert(static_cast<std::uint64_t>(H + 2) <= static_cast<std::uint64_t>(DistSq(~DistSq{0})),
+                "column distances must fit DistSq");
 
   // flags: padded cell flags (cell_flag::kObstacle marks obstacles, the
   // border included). dist_sq: padded output, 0 on obstacles. Only the
@@ -96,7 +101,7 @@ class DistanceTransform {
         const std::int32_t nearer = left < right ? left : right;
         best = nearer < best ? nearer : best;
       }
-      row[x] = static_cast<DistSq>(best);
+      row[x] = saturate(best);
     }
   }
 
@@ -123,7 +128,7 @@ class DistanceTransform {
       }
     }
     for (std::int32_t u = kStride - 1; u >= 0; --u) {
-      row[u] = static_cast<DistSq>(parabola(u, envelope_site_[q]));
+      row[u] = saturate(parabola(u, envelope_site_[q]));
       if (u == envelope_start_[q]) --q;
     }
   }
@@ -131,6 +136,14 @@ class DistanceTransform {
   // Every term stays below 2 * (W + H + 4)^2, which int32 holds for the
   // grids this planner is meant for.
   static_assert(2.0 * (W + H + 4.0) * (W + H + 4.0) < 2147483647.0, "grid too large for int32 EDT arithmetic");
+
+  static DistSq saturate(std::int32_t squared) {
+    if (kSaturated) {
+      constexpr std::int32_t kTop = static_cast<std::int32_t>(DistSq(~DistSq{0}));
+      return static_cast<DistSq>(squared < kTop ? squared : kTop);
+    }
+    return static_cast<DistSq>(squared);
+  }
 
   std::int32_t parabola(std::int32_t x, std::int32_t site) const {
     const std::int32_t dx = x - site;

@@ -39,6 +39,7 @@ enum class ParamCheck : unsigned char {
   dsafe_negative,          // Dsafe >= 0
   dsafe_above_capacity,    // Dsafe larger than the planner was compiled for
   radius_negative,         // robot radius >= 0
+  radius_above_capacity,   // robot radius beyond the distances this planner build stores
   decay_too_steep,         // the potential would leave the exponent range on this grid
 };
 
@@ -60,6 +61,8 @@ constexpr const char* to_message(ParamCheck check) {
     case ParamCheck::dsafe_above_capacity:
       return "Dsafe is larger than this planner build supports (see kMaxSafeDistanceCells)";
     case ParamCheck::radius_negative: return "the robot radius must be 0 or greater";
+    case ParamCheck::radius_above_capacity:
+      return "the robot radius is larger than this planner build's distance range (compact builds: < 15.97 cells)";
     case ParamCheck::decay_too_steep:
       return "A/m or ks is so large that the potential's exponent could overflow on this grid";
   }
@@ -72,7 +75,8 @@ constexpr double max_bits_per_step(double cell_count) {
   return static_cast<double>(1 << 27) / (cell_count + 1.0);
 }
 
-inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, double cell_count) {
+inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, double cell_count,
+                               double max_radius_cells = HUGE_VAL) {
   if (!std::isfinite(p.A) || !std::isfinite(p.m) || !std::isfinite(p.I) || !std::isfinite(p.ks) ||
       !std::isfinite(p.dsafe_cells) || !std::isfinite(p.robot_radius_cells)) {
     return ParamCheck::not_finite;
@@ -85,6 +89,7 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
   if (!(p.dsafe_cells >= 0.0)) return ParamCheck::dsafe_negative;
   if (p.dsafe_cells > max_dsafe_cells) return ParamCheck::dsafe_above_capacity;
   if (!(p.robot_radius_cells >= 0.0)) return ParamCheck::radius_negative;
+  if (p.robot_radius_cells > max_radius_cells) return ParamCheck::radius_above_capacity;
   // Worst step: log2(A/m) + the diagonal weight + the largest safety
   // penalty (d_i = 1), in bits.
   const double step_bits = std::log2(p.A / p.m) +

@@ -22,6 +22,7 @@
 #include "core/ext_float.h"
 #include "core/grid.h"
 #include "core/hnn_field.h"
+#include "core/hnn_field_fixed.h"
 #include "core/hnn_params.h"
 #include "core/path.h"
 #include "core/status.h"
@@ -41,13 +42,37 @@ struct SweepReport {
   bool converged = false;  // until_converged only: the last sweep rose by <= tolerance
 };
 
+// How the planner stores its per-cell state.
+//   fast:    float-mantissa potential swept four lanes at a time (SIMD on
+//            hosts), exact squared distances: 15 bytes per cell.
+//   compact: fixed-point potential (hnn_field_fixed.h, integer arithmetic
+//            only, for MCUs without an FPU) and squared distances
+//            saturated at 255 (clearances read at most 15.97 cells, which
+//            bounds Dsafe and the robot radius): 10 bytes per cell.
+enum class PlannerMemory : unsigned char { fast, compact };
+
+template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells>
+struct PlannerStorage {
+  using Field = HnnField<W, H, MaxSafeDistanceCells>;
+  using DistSq = typename DistanceTransformTraits<W, H>::DistSq;
+};
+template <int W, int H, int MaxSafeDistanceCells>
+struct PlannerStorage<W, H, PlannerMemory::compact, MaxSafeDistanceCells> {
+  using Field = FixedHnnField<W, H, MaxSafeDistanceCells>;
+  using DistSq = std::uint8_t;
+  static_assert(H + 2 <= 255, "compact planners keep column distances in a byte: H + 2 <= 255");
+  static_assert(MaxSafeDistanceCells * MaxSafeDistanceCells < 255,
+                "compact planners saturate squared distances at 255: MaxSafeDistanceCells <= 15");
+};
+
 template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H,
-          int MaxSafeDistanceCells = 32>
+          int MaxSafeDistanceCells = 32, PlannerMemory Memory = PlannerMemory::fast>
 class Planner {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
-  using DistSq = typename DistanceTransform<W, H>::DistSq;
+  using Storage = PlannerStorage<W, H, Memory, MaxSafeDistanceCells>;
+  using DistSq = typename Storage::DistSq;
   using Path = PathBuffer<Index, MaxPathCells>;
   static constexpr int kWidth = W;
   static constexpr int kHeight = H;
@@ -62,8 +87,8 @@ class Planner {
   // Invalid parameters are refused (the previous ones stay) and plan()
   // returns bad_params until valid ones are set.
   ParamCheck set_params(const HnnParams& params) {
-    const ParamCheck check =
-        check_params(params, static_cast<double>(MaxSafeDistanceCells), static_cast<double>(Shape::kCells));
+    const ParamCheck check = check_params(params, static_cast<double>(MaxSafeDistanceCells),
+                                          static_cast<double>(Shape::kCells), max_radius_cells());
     params_valid_ = check == ParamCheck::ok;
     if (!params_valid_) return check;
     const bool radius_changed = params.robot_radius_cells != params_.robot_radius_cells;
@@ -74,6 +99,11 @@ class Planner {
     return check;
   }
   const HnnParams& params() const { return params_; }
+  // Largest robot radius the stored distances can tell apart.
+  static double max_radius_cells() {
+    return DistanceTransform<W, H, DistSq>::kSaturated ? std::sqrt(static_cast<double>(DistSq(~DistSq{0})))
+                                                       : HUGE_VAL;
+  }
 
   // ---- the map ----------------------------------------------------------
   // Active map size (<= W x H); cells beyond it are walls. Clears the map.
@@ -319,9 +349,9 @@ class Planner {
   std::uint8_t flags_[Shape::kPaddedCells] = {};
   std::uint8_t free_rows_[3][Shape::kStride] = {};  // scratch rows for update_map
   DistSq dist_sq_[Shape::kPaddedCells] = {};
-  DistanceTransform<W, H> edt_;
+  DistanceTransform<W, H, DistSq> edt_;
   ConstrainedDistance<W, H> cdt_;
-  HnnField<W, H, MaxSafeDistanceCells> field_;
+  typename Storage::Field field_;
   Path path_;
   HnnParams params_{};
   SweepReport last_report_{};

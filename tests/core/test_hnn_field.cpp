@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <type_traits>
 
 #include "core/planner.h"
 #include "port_posix/cli/planner_capacity.h"
@@ -12,8 +13,22 @@ using namespace safepath;
 
 namespace {
 
+using FastSmall = Planner<18, 14>;
+using CompactSmall = Planner<18, 14, 18 * 14, 15, PlannerMemory::compact>;
+
+// The fast field's float mantissas agree with the reference to float
+// precision; the compact field truncates to 16 bits per update, so its
+// error in ln x grows with the number of updates between a cell and the
+// target (about 2^-15 each), hence a margin per BFS class.
+template <typename P>
+double log_margin(int bfs_class) {
+  if constexpr (std::is_same_v<P, FastSmall>) return 2e-5;
+  return 2e-5 + 1.5e-4 * (1 + bfs_class);
+}
+
+template <typename P>
 void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool converge) {
-  auto planner = std::make_unique<Planner<18, 14>>();
+  auto planner = std::make_unique<P>();
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
     const auto map = posix::random_blocks_map(18, 14, 0.12 + 0.02 * (seed % 6), seed);
     const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 18), static_cast<int>(seed * 3 % 14));
@@ -61,7 +76,7 @@ void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool 
           REQUIRE(got == -HUGE_VAL);
         } else {
           REQUIRE(ref > 1e-300);  // the reference itself must not have underflowed
-          REQUIRE(got == Approx(std::log(ref)).margin(2e-5));
+          REQUIRE(got == Approx(std::log(ref)).margin(log_margin<P>(dist[static_cast<std::size_t>(y) * 18 + cx])));
         }
       }
     }
@@ -70,16 +85,18 @@ void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool 
 
 }  // namespace
 
-TEST_CASE("Field after 1 and 2 sweeps equals a double-precision Gauss-Seidel reference", "[core][hnn]") {
-  compare_with_reference(5.0, 5.0, 32.0, 1, false);
-  compare_with_reference(5.0, 5.0, 32.0, 2, false);
-  compare_with_reference(0.0, 5.0, 16.0, 2, false);
+TEMPLATE_TEST_CASE("Field after 1 and 2 sweeps equals a double-precision Gauss-Seidel reference", "[core][hnn]",
+                   FastSmall, CompactSmall) {
+  compare_with_reference<TestType>(5.0, 5.0, 32.0, 1, false);
+  compare_with_reference<TestType>(5.0, 5.0, 32.0, 2, false);
+  compare_with_reference<TestType>(0.0, 5.0, 16.0, 2, false);
 }
 
-TEST_CASE("Converged field equals the double-precision equilibrium", "[core][hnn]") {
-  compare_with_reference(5.0, 5.0, 32.0, 0, true);
-  compare_with_reference(10.0, 4.0, 12.0, 0, true);
-  compare_with_reference(0.0, 0.0, 32.0, 0, true);
+TEMPLATE_TEST_CASE("Converged field equals the double-precision equilibrium", "[core][hnn]", FastSmall,
+                   CompactSmall) {
+  compare_with_reference<TestType>(5.0, 5.0, 32.0, 0, true);
+  compare_with_reference<TestType>(10.0, 4.0, 12.0, 0, true);
+  compare_with_reference<TestType>(0.0, 0.0, 32.0, 0, true);
 }
 
 TEST_CASE("The potential never underflows: a 385x385 maze with a 20,000-step path", "[core][hnn][underflow]") {

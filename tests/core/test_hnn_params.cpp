@@ -58,6 +58,18 @@ TEST_CASE("Each parameter rule names the rule that failed", "[core][params]") {
   CHECK(with([](HnnParams& p) { p.ks = 1e9; }) == ParamCheck::decay_too_steep);
 }
 
+TEST_CASE("A compact planner refuses a robot radius beyond its saturated distances", "[core][params]") {
+  static Planner<10, 10, 100, 15, PlannerMemory::compact> planner;
+  HnnParams p;
+  p.robot_radius_cells = 15.9;
+  CHECK(planner.set_params(p) == ParamCheck::ok);
+  p.robot_radius_cells = 16.0;
+  CHECK(planner.set_params(p) == ParamCheck::radius_above_capacity);
+  p.robot_radius_cells = 1.0;
+  p.dsafe_cells = 16.0;
+  CHECK(planner.set_params(p) == ParamCheck::dsafe_above_capacity);
+}
+
 TEST_CASE("A planner refuses bad parameters and reports bad_params until fixed", "[core][params]") {
   static Planner<10, 10> planner;
   HnnParams p;

@@ -18,10 +18,13 @@ using namespace safepath;
 
 namespace {
 constexpr int kSize = 40;
-}
+using FastPlanner = Planner<kSize, kSize>;
+using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact>;
+}  // namespace
 
-TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds of random sequences", "[core][online]") {
-  auto planner = std::make_unique<Planner<kSize, kSize>>();
+TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds of random sequences", "[core][online]",
+                   FastPlanner, CompactPlanner) {
+  auto planner = std::make_unique<TestType>();
   std::size_t cycles = 0;
   std::size_t warm_cycles = 0;
   for (std::uint32_t seed = 1; seed <= 300; ++seed) {

@@ -18,6 +18,7 @@ namespace {
 
 constexpr int kSize = 56;
 using TestPlanner = Planner<kSize, kSize>;
+using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact>;
 
 posix::GridMap generated_map(std::uint32_t seed) {
   const int w = 24 + static_cast<int>(seed * 13 % (kSize - 23));
@@ -55,9 +56,9 @@ double share_touching(const TestPlanner& planner) {
 
 }  // namespace
 
-TEST_CASE("Path exists iff reachable, every step legal, no local maxima after 1, 2 sweeps and convergence",
-          "[core][planner][property]") {
-  auto planner = std::make_unique<TestPlanner>();
+TEMPLATE_TEST_CASE("Path exists iff reachable, every step legal, no local maxima after 1, 2 sweeps and convergence",
+                   "[core][planner][property]", TestPlanner, CompactPlanner) {
+  auto planner = std::make_unique<TestType>();
   int with_path = 0;
   int without_path = 0;
   for (std::uint32_t seed = 1; seed <= 300; ++seed) {
@@ -114,6 +115,32 @@ TEST_CASE("With ks = 0 and convergence, paths are octile-optimal within 0.5% (me
   CHECK(ratios.front() >= 1.0 - 1e-9);  // nothing beats the optimum
   CHECK(median <= 1.005);
   CHECK(ratios.back() <= 1.06);
+}
+
+TEST_CASE("The compact (fixed-point) planner's paths are as short as the fast planner's", "[core][planner][property]") {
+  auto fast = std::make_unique<TestPlanner>();
+  auto compact = std::make_unique<CompactPlanner>();
+  std::vector<double> ratios;
+  std::size_t identical = 0;
+  for (std::uint32_t seed = 1; seed <= 200; ++seed) {
+    const auto map = generated_map(seed);
+    posix::load_obstacles(*fast, map);
+    posix::load_obstacles(*compact, map);
+    for (const auto& [start, goal] : queries(map, seed)) {
+      const PlanStatus status = fast->plan(start, goal, SweepBudget{});
+      INFO("seed " << seed);
+      REQUIRE(compact->plan(start, goal, SweepBudget{}) == status);
+      if (status != PlanStatus::ok || fast->path_length() < 1.0) continue;
+      ratios.push_back(compact->path_length() / fast->path_length());
+      identical += compact->path().size() == fast->path().size() ? 1 : 0;
+    }
+  }
+  REQUIRE(ratios.size() > 300);
+  std::sort(ratios.begin(), ratios.end());
+  INFO("median " << ratios[ratios.size() / 2] << " best " << ratios.front() << " worst " << ratios.back());
+  CHECK(ratios[ratios.size() / 2] == Approx(1.0).margin(1e-9));
+  CHECK(ratios.back() <= 1.03);
+  CHECK(identical > ratios.size() * 9 / 10);
 }
 
 TEST_CASE("With ks > 0 paths keep further from obstacles than with ks = 0", "[core][planner][property]") {

@@ -1,0 +1,231 @@
+// The HNN potential field in fixed point: the same equilibrium and the same
+// CDTGSIM sweep as HnnField (hnn_field.h), with integer arithmetic only and
+// 6 bytes per cell instead of 8. It is the field for microcontrollers: a
+// Cortex-M0+ has no FPU (every float operation would be a library call)
+// and a 100 x 100 planner must fit in an STM32F4-class RAM.
+//
+// x = (mantissa / 2^15) * 2^exponent, mantissa a 16-bit integer in
+// [2^15, 2^16) (0 for x = 0), exponent an int32 (no underflow on any map,
+// as with ExtFloat). Every rounding truncates, so a computed x_i never
+// exceeds the exact (m/A) ws_i sum_j w0_ij x_j of the values it read, which
+// is at most b * max_j w0_ij x_j (8 neighbours, w0 <= 1, ws <= 1). A
+// neighbour's contribution w0 x_j is truncated to 16 bits too, losing less
+// than 2^-15 of it; check_params keeps b <= 1 - 1e-4, so after any
+// complete sweep every reached non-target cell still has a neighbour whose
+// contribution strictly exceeds its x (no local maxima, DESIGN.md).
+// All operations are monotone, so a cold-started field only rises.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+#include "core/ext_float.h"
+#include "core/grid.h"
+#include "core/hnn_params.h"
+
+namespace safepath {
+
+template <int W, int H, int MaxSafeDistanceCells>
+class FixedHnnField {
+ public:
+  using Shape = GridShape<W, H>;
+  using Index = typename Shape::Index;
+  static constexpr std::size_t kCoefficientCount =
+      static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
+  static constexpr std::int32_t kZeroExponent = ExtFloat::kZeroExponent;
+  static constexpr std::int32_t kZeroThreshold = ExtFloat::kZeroThreshold;
+
+  void set_params(const HnnParams& params) {
+    const double log2_b = std::log2(params.decay());
+    const double log2_m_over_a = std::log2(params.m / params.A);
+    diagonal_ = from_log2(kDiagonalWeightExponent * log2_b);
+    input_ = from_log2(std::log2(params.I / params.A));
+    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) {
+      const double d = std::sqrt(static_cast<double>(sq));
+      const bool near = d > 0.0 && d < params.dsafe_cells;
+      coefficient_[sq] = from_log2(log2_m_over_a + (near ? (params.ks / d) * log2_b : 0.0));
+    }
+    for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
+      for (int k = 0; k < kDiagonalCount; ++k) {
+        const bool legal = (mask & (1 << k)) != 0;
+        diagonal_offset_[mask][k] = legal ? diagonal_.exponent : kZeroExponent;
+      }
+    }
+  }
+
+  void reset(std::size_t columns = Shape::kStride, std::size_t rows = H + 2) {
+    for (std::size_t y = 0; y < rows; ++y) {
+      const std::size_t row = y * static_cast<std::size_t>(Shape::kStride);
+      for (std::size_t i = row; i < row + columns; ++i) {
+        mantissa_[i] = 0;
+        exponent_[i] = kZeroExponent;
+      }
+    }
+  }
+
+  // One Gauss-Seidel sweep in CDT order (order[0] is the target); with
+  // TrackRise returns the largest relative rise (infinity when a cell rose
+  // from 0) and keeps max(old, new), else returns 0.
+  template <bool TrackRise, typename DistSq>
+  float sweep(const Index* order, std::size_t count, const std::uint8_t* flags, const DistSq* dist_sq) {
+    if (count == 0) return 0.0f;
+    float max_rise = update_target(order[0], flags, dist_sq);
+    for (std::size_t q = 1; q < count; ++q) {
+      const std::size_t i = order[q];
+      const Fixed sum = weighted_sum(i, flags[i]);
+      if (sum.mantissa == 0) continue;  // no neighbour reached yet
+      const Fixed updated = multiply(sum, coefficient_[coefficient_slot(dist_sq[i])]);
+      if (TrackRise) {
+        const Fixed old{mantissa_[i], exponent_[i]};
+        if (!less(old, updated)) continue;
+        max_rise = track_rise(max_rise, old, updated);
+      }
+      store(i, updated);
+    }
+    return max_rise;
+  }
+
+  ExtFloat potential(std::size_t padded_index) const {
+    return to_ext(Fixed{mantissa_[padded_index], exponent_[padded_index]});
+  }
+  ExtFloat contribution(std::size_t neighbour_index, int direction) const {
+    const Fixed x{mantissa_[neighbour_index], exponent_[neighbour_index]};
+    return to_ext(direction < kOrthogonalCount ? x : multiply(x, diagonal_));
+  }
+
+ private:
+  struct Fixed {
+    std::uint32_t mantissa;  // [2^15, 2^16), or 0 for zero
+    std::int32_t exponent;
+  };
+  static constexpr std::uint32_t kOne = 1u << 15;
+  static constexpr int kDiagonalCount = 4;
+  static constexpr int kDiagonalMaskCount = 16;
+
+  // floor(2^fraction * 2^15) with the exponent split off; truncation keeps
+  // every weight and coefficient at or below its exact value.
+  static Fixed from_log2(double log2_value) {
+    const double whole = std::floor(log2_value);
+    double scaled = std::floor(std::exp2(log2_value - whole) * kOne);
+    Fixed result{static_cast<std::uint32_t>(scaled), static_cast<std::int32_t>(whole)};
+    if (result.mantissa >= 2 * kOne) result.mantissa = 2 * kOne - 1;  // rounding at the top of [1, 2)
+    if (result.mantissa < kOne) result.mantissa = kOne;
+    return result;
+  }
+  static ExtFloat to_ext(Fixed x) {
+    if (x.mantissa == 0) return ExtFloat::zero();
+    return ExtFloat{static_cast<float>(x.mantissa) * (1.0f / static_cast<float>(kOne)), x.exponent};
+  }
+  static bool less(Fixed a, Fixed b) {
+    if (a.mantissa == 0) return b.mantissa != 0;
+    if (b.mantissa == 0) return false;
+    return a.exponent < b.exponent || (a.exponent == b.exponent && a.mantissa < b.mantissa);
+  }
+
+  // Bit index of the leading one of v, for v in [2^27, 2^32).
+  static std::uint32_t leading_bit(std::uint32_t v) {
+#if defined(__GNUC__) && (!defined(__arm__) || defined(__ARM_FEATURE_CLZ))
+    return 31u - static_cast<std::uint32_t>(__builtin_clz(v));
+#else
+    // ARMv6-M has no CLZ instruction; four compares cover the range.
+    return 27u + (v >= (1u << 28)) + (v >= (1u << 29)) + (v >= (1u << 30)) + (v >= (1u << 31));
+#endif
+  }
+  static std::uint32_t shift_down(std::uint32_t v, std::int32_t shift) {
+    return shift < 32 ? v >> shift : 0u;
+  }
+
+  // a * b, both non-zero: the product of the mantissas lies in [2^30, 2^32).
+  static Fixed multiply(Fixed a, Fixed b) {
+    if (a.mantissa == 0 || b.mantissa == 0) return Fixed{0, kZeroExponent};
+    const std::uint32_t p = a.mantissa * b.mantissa;
+    const std::int32_t exponent = a.exponent + b.exponent;
+    if (p >= (1u << 31)) return Fixed{p >> 16, exponent + 1};
+    return Fixed{p >> 15, exponent};
+  }
+  static Fixed add(Fixed a, Fixed b) {
+    if (a.mantissa == 0) return b;
+    if (b.mantissa == 0) return a;
+    if (a.exponent < b.exponent) {
+      const Fixed t = a;
+      a = b;
+      b = t;
+    }
+    const std::uint32_t sum = (a.mantissa << 15) + shift_down(b.mantissa << 15, a.exponent - b.exponent);
+    if (sum >= (1u << 31)) return Fixed{sum >> 16, a.exponent + 1};
+    return Fixed{sum >> 15, a.exponent};
+  }
+
+  // sum_j w0_ij x_j over the 8 neighbours (illegal diagonals excluded).
+  // Terms are scaled to the largest weighted exponent; each is below 2^29,
+  // so 8 of them fit 32 bits.
+  Fixed weighted_sum(std::size_t i, std::uint8_t flags) const {
+    constexpr std::ptrdiff_t kStride = Shape::kStride;
+    const std::int32_t* diagonal_offset = diagonal_offset_[flags >> cell_flag::kDiagonalShift];
+    const std::size_t e = i + 1, w = i - 1, s = i + kStride, n = i - kStride;
+    // Diagonal directions 4..7: SE, NE, SW, NW (grid.h).
+    const std::size_t se = s + 1, ne = n + 1, sw = s - 1, nw = n - 1;
+    const std::int32_t x_e = exponent_[e], x_w = exponent_[w], x_s = exponent_[s], x_n = exponent_[n];
+    const std::int32_t x_se = exponent_[se] + diagonal_offset[0];
+    const std::int32_t x_ne = exponent_[ne] + diagonal_offset[1];
+    const std::int32_t x_sw = exponent_[sw] + diagonal_offset[2];
+    const std::int32_t x_nw = exponent_[nw] + diagonal_offset[3];
+    std::int32_t top = x_e > x_w ? x_e : x_w;
+    top = x_s > top ? x_s : top;
+    top = x_n > top ? x_n : top;
+    top = x_se > top ? x_se : top;
+    top = x_ne > top ? x_ne : top;
+    top = x_sw > top ? x_sw : top;
+    top = x_nw > top ? x_nw : top;
+    if (top < kZeroThreshold) return Fixed{0, kZeroExponent};
+    const std::uint32_t wd = diagonal_.mantissa;
+    std::uint32_t sum = shift_down(mantissa_[e] << 12, top - x_e) + shift_down(mantissa_[w] << 12, top - x_w) +
+                        shift_down(mantissa_[s] << 12, top - x_s) + shift_down(mantissa_[n] << 12, top - x_n);
+    sum += shift_down((mantissa_[se] * wd) >> 3, top - x_se) + shift_down((mantissa_[ne] * wd) >> 3, top - x_ne) +
+           shift_down((mantissa_[sw] * wd) >> 3, top - x_sw) + shift_down((mantissa_[nw] * wd) >> 3, top - x_nw);
+    // sum = (sum_j w0 x_j) * 2^(27 - top), and sum >= 2^27 (the top term).
+    const std::uint32_t lead = leading_bit(sum);
+    return Fixed{sum >> (lead - 15), top + static_cast<std::int32_t>(lead) - 27};
+  }
+
+  // x_T = I/A + (m/A) ws_T sum_j w0_Tj x_j.
+  template <typename DistSq>
+  float update_target(std::size_t target, const std::uint8_t* flags, const DistSq* dist_sq) {
+    const Fixed sum = weighted_sum(target, flags[target]);
+    const Fixed updated = add(input_, multiply(sum, coefficient_[coefficient_slot(dist_sq[target])]));
+    const Fixed old{mantissa_[target], exponent_[target]};
+    if (!less(old, updated)) return 0.0f;
+    store(target, updated);
+    return track_rise(0.0f, old, updated);
+  }
+
+  void store(std::size_t i, Fixed x) {
+    mantissa_[i] = static_cast<std::uint16_t>(x.mantissa);
+    exponent_[i] = x.exponent;
+  }
+
+  template <typename DistSq>
+  static std::size_t coefficient_slot(DistSq sq) {
+    return sq < kCoefficientCount ? static_cast<std::size_t>(sq) : kCoefficientCount - 1;
+  }
+
+  static float track_rise(float max_rise, Fixed old, Fixed updated) {
+    if (old.mantissa == 0) return HUGE_VALF;
+    const std::int32_t exponent_gap = updated.exponent - old.exponent;
+    if (exponent_gap > 1) return HUGE_VALF;
+    const float ratio = static_cast<float>(updated.mantissa) / static_cast<float>(old.mantissa) *
+                        (exponent_gap == 1 ? 2.0f : 1.0f);
+    const float rise = ratio - 1.0f;
+    return rise > max_rise ? rise : max_rise;
+  }
+
+  std::uint16_t mantissa_[Shape::kPaddedCells] = {};
+  std::int32_t exponent_[Shape::kPaddedCells] = {};
+  Fixed coefficient_[kCoefficientCount] = {};
+  std::int32_t diagonal_offset_[kDiagonalMaskCount][kDiagonalCount] = {};
+  Fixed diagonal_{kOne, 0};
+  Fixed input_{kOne, 0};
+};
+
+}  // namespace safepath
