@@ -18,7 +18,7 @@ option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
 # -DSAFEPATH_HOST_ARCH=x86-64-v2 (SSE4.2), or empty for the plain baseline.
 # Results are bit-identical whatever the choice (-ffp-contract=off, fixed
 # lane order).
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(SAFEPATH_HOST_ARCH "native" CACHE STRING "-march for host builds (empty: compiler default)")
   if(SAFEPATH_HOST_ARCH)
     add_compile_options(-march=${SAFEPATH_HOST_ARCH})
@@ -38,6 +38,17 @@ endif()
 add_library(safepath_core INTERFACE)
 target_include_directories(safepath_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(safepath_core INTERFACE ${SAFEPATH_WARNINGS} -ffp-contract=off)
+
+# Cortex-M builds (toolchain/cortex-*.cmake): the firmware image, the
+# on-target test image run under QEMU, and the budgets. Nothing of the
+# POSIX port or the host tests.
+if(CMAKE_CROSSCOMPILING)
+  enable_language(C)
+  include(CTest)
+  add_subdirectory(toolchain)
+  add_subdirectory(tests/target)
+  return()
+endif()
 
 # Guard: every core header compiles without exceptions or RTTI, on the host
 # too, so a stray include fails here before it fails on a target.

@@ -73,9 +73,13 @@ struct NavigatorOutput {
   std::size_t cells_changed = 0;  // map cells that flipped this tick
 };
 
-template <int W, int H>
+// PlannerT: the planner's memory layout and capacities; microcontroller
+// builds use a compact planner with a short path buffer (the follower only
+// needs the path's first cells, so a path_too_long prefix is followed).
+template <int W, int H, typename PlannerT = Planner<W, H>>
 class Navigator {
  public:
+  using PlannerType = PlannerT;
   static constexpr std::size_t kMaxReadingsPerTick = 32;
   static constexpr std::size_t kMaxDiscs = 32;
 
@@ -123,7 +127,7 @@ class Navigator {
 
   NavigatorState state() const { return state_; }
   const GridPose& pose() const { return pose_; }
-  const Planner<W, H>& planner() const { return planner_; }
+  const PlannerT& planner() const { return planner_; }
   const HimmGrid<W, H>& himm() const { return himm_; }
   // Smallest recent range of the discs facing within 35 degrees of forward.
   double free_ahead_mm() const {
@@ -189,7 +193,10 @@ class Navigator {
     const PlanStatus status = planner_.plan(start, goal, config_.budget);
     out.plan_status = status;
     out.sweeps = planner_.last_sweeps().sweeps_run;
-    if (status != PlanStatus::ok) {
+    // A path longer than the buffer still starts with the buffer's cells,
+    // each a steepest-ascent step towards the goal.
+    const bool usable = status == PlanStatus::ok || (status == PlanStatus::path_too_long && !planner_.path().empty());
+    if (!usable) {
       ++failed_ticks_;
       if (failed_ticks_ == config_.no_path_patience_ticks / 2) {
         const auto on_change = [this](int x, int y) { planner_.set_obstacle(Cell{x, y}, himm_.occupied(x, y)); };
@@ -236,7 +243,7 @@ class Navigator {
   }
 
   NavigatorConfig config_{};
-  Planner<W, H> planner_;
+  PlannerT planner_;
   HimmGrid<W, H> himm_;
   GridPose origin_{};
   GridPose pose_{};

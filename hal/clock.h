@@ -11,12 +11,15 @@ class Clock {
   Clock() = default;
   Clock(const Clock&) = delete;
   Clock& operator=(const Clock&) = delete;
-  virtual ~Clock() = default;
 
   // Microseconds since an arbitrary start, never decreasing.
   virtual std::uint64_t now_us() = 0;
   // Returns at (or, if late, right after) the absolute deadline.
   virtual void wait_until_us(std::uint64_t deadline_us) = 0;
+ protected:
+  // Not virtual: implementations are never deleted through the interface,
+  // and a virtual destructor would make every image link operator delete.
+  ~Clock() = default;
 };
 
 }  // namespace safepath::hal

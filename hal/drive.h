@@ -21,12 +21,15 @@ class Drive {
   Drive() = default;
   Drive(const Drive&) = delete;
   Drive& operator=(const Drive&) = delete;
-  virtual ~Drive() = default;
 
   // Translational [mm/s] and rotational [deg/s, counter-clockwise] velocity.
   [[nodiscard]] virtual DriveStatus set_velocity(std::int16_t translation_mm_s, std::int16_t rotation_deg_s) = 0;
   [[nodiscard]] virtual DriveStatus stop() = 0;
   virtual DriveState state() const = 0;
+ protected:
+  // Not virtual: implementations are never deleted through the interface,
+  // and a virtual destructor would make every image link operator delete.
+  ~Drive() = default;
 };
 
 }  // namespace safepath::hal

@@ -11,7 +11,7 @@ namespace safepath::posix {
 class FdSerialPort final : public hal::SerialPort {
  public:
   explicit FdSerialPort(int fd) : fd_(fd) {}
-  ~FdSerialPort() override;
+  ~FdSerialPort();
   FdSerialPort(FdSerialPort&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
 
   hal::SerialResult read(std::uint8_t* buffer, std::size_t capacity) override;

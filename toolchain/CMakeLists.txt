@@ -1,0 +1,44 @@
+# Board support and the firmware image for Cortex-M targets.
+set(SAFEPATH_BOARD_DIR ${CMAKE_CURRENT_SOURCE_DIR}/boards CACHE INTERNAL "linker scripts")
+set(SAFEPATH_NO_HEAP_OPTIONS "" CACHE INTERNAL "")
+
+# Startup, semihosting and the instruction counter, linked into every image
+# as objects (a static library would drop the unreferenced vector table).
+add_library(safepath_board OBJECT startup/startup.cpp startup/semihosting.cpp startup/instruction_counter.cpp)
+target_include_directories(safepath_board PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(safepath_board PRIVATE ${SAFEPATH_WARNINGS})
+
+# The heap ban: every allocator entry point is wrapped and no wrapper
+# exists, so any new, malloc, std::vector or heap-using library call fails
+# the link with "undefined reference to __wrap_<symbol>" naming its caller.
+# (32-bit Arm: size_t is unsigned int, mangled j.)
+set(SAFEPATH_HEAP_SYMBOLS
+    malloc calloc realloc free _malloc_r _calloc_r _realloc_r _free_r memalign _memalign_r aligned_alloc
+    posix_memalign _sbrk _sbrk_r sbrk _Znwj _Znaj _ZnwjRKSt9nothrow_t _ZnajRKSt9nothrow_t
+    _ZnwjSt11align_val_t _ZnajSt11align_val_t _ZdlPv _ZdaPv _ZdlPvj _ZdaPvj)
+list(TRANSFORM SAFEPATH_HEAP_SYMBOLS PREPEND "LINKER:--wrap=" OUTPUT_VARIABLE _no_heap)
+set(SAFEPATH_NO_HEAP_OPTIONS "${_no_heap}" CACHE INTERNAL "link options of the heap ban")
+
+# Links `target` as a bare-metal image for the board: startup, linker
+# script, heap ban, a map file beside the image.
+function(safepath_cortex_image target)
+  target_link_libraries(${target} PRIVATE safepath_board safepath_core)
+  target_compile_options(${target} PRIVATE ${SAFEPATH_WARNINGS})
+  target_link_options(${target} PRIVATE -T ${SAFEPATH_BOARD}.ld -L${SAFEPATH_BOARD_DIR}
+                      LINKER:-Map=$<TARGET_FILE_DIR:${target}>/${target}.map ${SAFEPATH_NO_HEAP_OPTIONS})
+  set_target_properties(${target} PROPERTIES LINK_DEPENDS "${SAFEPATH_BOARD_DIR}/${SAFEPATH_BOARD}.ld;${SAFEPATH_BOARD_DIR}/sections.ld")
+endfunction()
+
+# The product: planner + HIMM + navigator + P2OS client over a UART stub,
+# 100 x 100 cells, in the build folder's top level.
+add_executable(safepath-firmware firmware/main.cpp)
+safepath_cortex_image(safepath-firmware)
+set_target_properties(safepath-firmware PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+add_test(NAME firmware_image_runs COMMAND safepath-firmware)
+set_tests_properties(firmware_image_runs PROPERTIES TIMEOUT 60 LABELS target)
+
+# Proof that the ban bites: an image that uses std::vector must fail to link.
+add_executable(heap_ban_probe EXCLUDE_FROM_ALL firmware/heap_ban_probe.cpp)
+safepath_cortex_image(heap_ban_probe)
+add_test(NAME heap_ban_link_fails COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target heap_ban_probe)
+set_tests_properties(heap_ban_link_fails PROPERTIES WILL_FAIL TRUE TIMEOUT 120 LABELS target)

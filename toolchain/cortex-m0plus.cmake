@@ -1,0 +1,9 @@
+# Cortex-M0+ (ARMv6-M, no FPU: float is emulated in libgcc). QEMU 7.2 has no
+# M0+ board; ARMv6-M is a subset of ARMv7-M, so the image runs on the
+# Cortex-M3 mps2-an385, which also has the RAM a 100 x 100 planner needs
+# (the M0 micro:bit has 16 KiB).
+set(SAFEPATH_ARM_CPU_FLAGS "-mcpu=cortex-m0plus -mthumb")
+set(SAFEPATH_TARGET_NAME cortex-m0plus)
+set(SAFEPATH_QEMU_MACHINE mps2-an385)
+set(SAFEPATH_BOARD mps2)
+include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

@@ -1,0 +1,6 @@
+# Cortex-M4F, hard float (an STM32F4-class part), run on QEMU's mps2-an386.
+set(SAFEPATH_ARM_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16")
+set(SAFEPATH_TARGET_NAME cortex-m4f)
+set(SAFEPATH_QEMU_MACHINE mps2-an386)
+set(SAFEPATH_BOARD mps2)
+include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

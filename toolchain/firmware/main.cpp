@@ -1,0 +1,32 @@
+// safepath-firmware.elf: the whole robot firmware for a 100 x 100 map,
+// placed statically, with a minimal main. On a board the tick would run
+// from a 0.1 s timer; here main runs a few ticks against the UART stub
+// (no robot answers, so the client keeps trying to connect) and exits, so
+// the image can also be started under QEMU.
+#include "toolchain/firmware/firmware_config.h"
+#include "toolchain/firmware/uart_stub.h"
+#include "toolchain/startup/semihosting.h"
+
+namespace {
+
+safepath::firmware::UartStub g_uart;
+safepath::firmware::FirmwareLoop g_firmware(g_uart);
+
+}  // namespace
+
+extern "C" int app_main() {
+  const safepath::NavigatorConfig config{};
+  if (g_firmware.configure(config) != safepath::ParamCheck::ok) {
+    safepath::board::semihost_write("safepath-firmware: invalid configuration\n");
+    return 1;
+  }
+  g_firmware.start(0, safepath::firmware::firmware_origin(config));
+  g_firmware.set_goal(safepath::Cell{88, 78});
+  for (std::uint64_t tick = 1; tick <= 20; ++tick) {
+    (void)g_firmware.tick(tick * safepath::hal::kTickPeriodUs);
+  }
+  const bool waiting = g_firmware.client().link_state() != safepath::hal::p2os::LinkState::connected;
+  safepath::board::semihost_write(waiting ? "safepath-firmware: 20 ticks, no robot on the UART (as expected)\n"
+                                          : "safepath-firmware: unexpected link\n");
+  return waiting && g_uart.bytes_queued() > 0 ? 0 : 1;
+}

@@ -1,0 +1,15 @@
+// Arm semihosting calls (bkpt 0xAB): console output and the exit status
+// for images run under a debugger or QEMU (-semihosting-config enable=on).
+#pragma once
+
+#include <cstdint>
+
+namespace safepath::board {
+
+// Writes a NUL-terminated string to the host console.
+void semihost_write(const char* text);
+// Ends the run with `code` as the host's exit status (SYS_EXIT_EXTENDED,
+// falling back to SYS_EXIT, which can only say 0 or 1). Does not return.
+[[noreturn]] void semihost_exit(int code);
+
+}  // namespace safepath::board
