@@ -76,3 +76,14 @@ safepath_cli_case(run_no_goal 2 stderr "--goal is required" run --port /dev/null
 add_test(NAME cli.sim_run_tcp COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sim_run.sh $<TARGET_FILE:safepath>)
 set_tests_properties(cli.sim_run_tcp PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME cli.outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})
+
+# Golden data of the on-target tests (tests/target/), recorded on the host.
+add_executable(safepath_record_target_data target/record_target_data.cpp)
+target_link_libraries(safepath_record_target_data PRIVATE safepath_posix)
+target_compile_definitions(safepath_record_target_data PRIVATE SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
+add_custom_target(record-target-data
+  COMMAND safepath_record_target_data ${CMAKE_CURRENT_SOURCE_DIR}/target/data
+  COMMENT "Re-recording tests/target/data from the host build")
+add_test(NAME target_data_current
+  COMMAND ${CMAKE_COMMAND} -DRECORDER=$<TARGET_FILE:safepath_record_target_data> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/target_data
+          -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/data -P ${CMAKE_CURRENT_SOURCE_DIR}/target/check_target_data.cmake)

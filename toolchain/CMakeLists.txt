@@ -40,5 +40,6 @@ set_tests_properties(firmware_image_runs PROPERTIES TIMEOUT 60 LABELS target)
 # Proof that the ban bites: an image that uses std::vector must fail to link.
 add_executable(heap_ban_probe EXCLUDE_FROM_ALL firmware/heap_ban_probe.cpp)
 safepath_cortex_image(heap_ban_probe)
-add_test(NAME heap_ban_link_fails COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target heap_ban_probe)
-set_tests_properties(heap_ban_link_fails PROPERTIES WILL_FAIL TRUE TIMEOUT 120 LABELS target)
+add_test(NAME heap_ban_link_fails COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -P
+                                         ${CMAKE_CURRENT_SOURCE_DIR}/expect_heap_ban.cmake)
+set_tests_properties(heap_ban_link_fails PROPERTIES TIMEOUT 120 LABELS target)

@@ -1,5 +1,223 @@
+// The on-target test image (run under QEMU by CTest): the real core on the
+// target, checked against golden data the host build recorded
+// (tests/target/data, see record_target_data.cpp):
+//   1. the planner on built-in 100 x 100 worlds: the same status, sweeps and
+//      path cell for cell as on the host;
+//   2. the P2OS client decoding the recorded robot bytes: the same odometry
+//      and sonar readings, tick by tick;
+//   3. the full firmware tick (client, HIMM, planner, follower) on the
+//      recorded run: the same decisions and the same bytes on the wire.
+// Prints instruction counts per phase (SysTick under -icount shift=0) and
+// `tick_instructions_max: N` for the worst firmware tick. Exit status 0
+// when everything matched.
+#include <cstddef>
+#include <cstdint>
+
+#include "tests/target/data/planner_cases.h"
+#include "tests/target/data/recorded_run.h"
+#include "tests/target/replay_port.h"
+#include "toolchain/firmware/firmware_config.h"
+#include "toolchain/startup/instruction_counter.h"
 #include "toolchain/startup/semihosting.h"
+
+using namespace safepath;
+using safepath::board::instructions_elapsed;
+using safepath::board::instruction_counter_start;
+namespace golden = safepath::target::data;
+
+namespace {
+
+// ---- output without printf (newlib's allocates) ---------------------------
+void print(const char* text) { board::semihost_write(text); }
+void print_number(std::uint64_t value) {
+  char text[24];
+  int n = 22;
+  text[23] = '\0';
+  do {
+    text[n--] = static_cast<char>('0' + value % 10);
+    value /= 10;
+  } while (value != 0 && n >= 0);
+  print(text + n + 1);
+}
+void print_signed(std::int64_t value) {
+  if (value < 0) print("-");
+  print_number(static_cast<std::uint64_t>(value < 0 ? -value : value));
+}
+
+int g_failures = 0;
+void fail(const char* phase, const char* what, std::size_t where) {
+  ++g_failures;
+  if (g_failures > 20) return;
+  print("FAIL ");
+  print(phase);
+  print(": ");
+  print(what);
+  print(" at ");
+  print_number(where);
+  print("\n");
+}
+
+constexpr std::size_t kTickCount = sizeof(golden::kTicks) / sizeof(golden::kTicks[0]);
+
+// ---- 1. planner ------------------------------------------------------------
+firmware::FirmwarePlanner g_planner;
+
+void check_planner() {
+  std::uint64_t total = 0;
+  for (std::size_t c = 0; c < sizeof(golden::kPlannerCases) / sizeof(golden::kPlannerCases[0]); ++c) {
+    const target::PlannerCase& pc = golden::kPlannerCases[c];
+    g_planner.clear_map();
+    for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
+      if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
+        (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
+      }
+    }
+    SweepBudget budget;
+    budget.sweeps = pc.sweeps;
+    budget.until_converged = pc.sweeps == 0;
+    instruction_counter_start();
+    const PlanStatus status = g_planner.plan(pc.start, pc.goal, budget);
+    const std::uint64_t instructions = instructions_elapsed();
+    total += instructions;
+    if (status != pc.status) fail("planner", "status", c);
+    if (g_planner.last_sweeps().sweeps_run != pc.sweeps_run) fail("planner", "sweeps run", c);
+    if (g_planner.path().size() != pc.path_size) {
+      fail("planner", "path size", c);
+    } else {
+      for (std::size_t i = 0; i < pc.path_size; ++i) {
+        const Cell cell = g_planner.path_cell(i);
+        if (cell.x != pc.path_xy[2 * i] || cell.y != pc.path_xy[2 * i + 1]) {
+          fail("planner", "path cell", c);
+          break;
+        }
+      }
+    }
+    print("planner ");
+    print(pc.name);
+    print(": ");
+    print(status == pc.status ? "ok" : "MISMATCH");
+    print(", path ");
+    print_number(g_planner.path().size());
+    print(" cells, ");
+    print_number(instructions);
+    print(" instructions\n");
+  }
+  print("phase planner_worlds_instructions: ");
+  print_number(total);
+  print("\n");
+}
+
+// ---- 2. P2OS client decoding -------------------------------------------------
+target::ReplayPort g_client_port;
+hal::p2os::P2osClient g_client(g_client_port, hal::p2os::kP2dx);
+
+bool same_readings(const SonarReading* got, std::size_t count, const target::RecordedTick& t) {
+  if (count != t.reading_count) return false;
+  for (std::size_t k = 0; k < count; ++k) {
+    const target::RecordedReading& r = golden::kReadings[t.reading_offset + k];
+    if (got[k].disc != r.disc || got[k].range_mm != r.range_mm || (got[k].valid ? 1 : 0) != r.valid) return false;
+  }
+  return true;
+}
+
+void check_client_decoding() {
+  g_client.connect(0);
+  std::uint64_t total = 0;
+  for (std::size_t k = 0; k < kTickCount; ++k) {
+    const target::RecordedTick& t = golden::kTicks[k];
+    if (!g_client_port.feed(golden::kRobotBytes + t.robot_offset, t.robot_count)) fail("p2os", "replay queue full", k);
+    instruction_counter_start();
+    g_client.tick(t.time_us);
+    SonarReading readings[32];
+    std::size_t count = 0;
+    (void)g_client.take_readings(readings, firmware::FirmwareLoop::NavigatorType::kMaxReadingsPerTick, count);
+    const DriveState drive = g_client.state();
+    total += instructions_elapsed();
+    const bool link_up = g_client.link_state() == hal::p2os::LinkState::connected;
+    if (link_up != (t.link_up != 0)) fail("p2os", "link state", k);
+    if (drive.odometry.x_mm != t.x_mm || drive.odometry.y_mm != t.y_mm || drive.odometry.theta_deg != t.theta_deg) {
+      fail("p2os", "odometry", k);
+    }
+    if (!same_readings(readings, count, t)) fail("p2os", "sonar readings", k);
+  }
+  print("phase p2os_decode_instructions: ");
+  print_number(total);
+  print(" over ");
+  print_number(kTickCount);
+  print(" ticks\n");
+}
+
+// ---- 3. the firmware tick ------------------------------------------------------
+target::ReplayPort g_port;
+firmware::FirmwareLoop g_firmware(g_port);
+std::uint32_t g_tick_instructions[kTickCount];
+
+void check_firmware_ticks() {
+  const NavigatorConfig config{};
+  if (g_firmware.configure(config) != ParamCheck::ok) fail("tick", "configuration", 0);
+  g_firmware.start(0, firmware::firmware_origin(config));
+  g_firmware.set_goal(golden::kRunGoal);
+  std::uint64_t total = 0, worst = 0;
+  std::size_t worst_tick = 0;
+  for (std::size_t k = 0; k < kTickCount; ++k) {
+    const target::RecordedTick& t = golden::kTicks[k];
+    if (!g_port.feed(golden::kRobotBytes + t.robot_offset, t.robot_count)) fail("tick", "replay queue full", k);
+    g_port.clear_written();
+    instruction_counter_start();
+    const hal::FirmwareTick r = g_firmware.tick(t.time_us);
+    const std::uint64_t instructions = instructions_elapsed();
+    g_tick_instructions[k] = static_cast<std::uint32_t>(instructions);
+    total += instructions;
+    if (instructions > worst) {
+      worst = instructions;
+      worst_tick = k;
+    }
+    if (r.output.translation_mm_s != t.translation_mm_s || r.output.rotation_deg_s != t.rotation_deg_s) {
+      fail("tick", "wheel command", k);
+    }
+    if (r.output.state != t.state || r.output.plan_status != t.plan_status) fail("tick", "navigator state", k);
+    if (r.output.cells_changed != t.cells_changed) fail("tick", "map cells changed", k);
+    if (!same_readings(r.readings, r.reading_count, t)) fail("tick", "sonar readings", k);
+    bool same_bytes = !g_port.written_overflowed() && g_port.written_count() == t.client_count;
+    for (std::size_t i = 0; same_bytes && i < t.client_count; ++i) {
+      same_bytes = g_port.written()[i] == golden::kClientBytes[t.client_offset + 1 + i];
+    }
+    if (!same_bytes) fail("tick", "bytes sent to the robot", k);
+  }
+  // Median by counting sort over a coarse scale would lose precision; the
+  // run is a few hundred ticks, so a bounded insertion sort is cheap.
+  for (std::size_t i = 1; i < kTickCount; ++i) {
+    const std::uint32_t v = g_tick_instructions[i];
+    std::size_t j = i;
+    for (; j > 0 && g_tick_instructions[j - 1] > v; --j) g_tick_instructions[j] = g_tick_instructions[j - 1];
+    g_tick_instructions[j] = v;
+  }
+  const bool arrived = g_firmware.navigator().state() == NavigatorState::arrived;
+  if (!arrived) fail("tick", "the replayed run did not arrive", kTickCount);
+  print("phase firmware_tick_instructions: ");
+  print_number(total);
+  print(" over ");
+  print_number(kTickCount);
+  print(" ticks, median ");
+  print_number(g_tick_instructions[kTickCount / 2]);
+  print(", worst at tick ");
+  print_number(worst_tick);
+  print("\ntick_instructions_max: ");
+  print_number(worst);
+  print("\n");
+}
+
+}  // namespace
+
 extern "C" int app_main() {
-  safepath::board::semihost_write("placeholder\n");
-  return 0;
+  print("safepath on-target tests (" __VERSION__ ")\n");
+  check_planner();
+  check_client_decoding();
+  check_firmware_ticks();
+  print(g_failures == 0 ? "RESULT: PASS\n" : "RESULT: FAIL (");
+  if (g_failures != 0) {
+    print_signed(g_failures);
+    print(" mismatches)\n");
+  }
+  return g_failures == 0 ? 0 : 1;
 }

@@ -16,9 +16,9 @@ constexpr int kMaxSafeDistanceCells = 15;
 using FirmwarePlanner = Planner<kMapCells, kMapCells, kMaxPathCells, kMaxSafeDistanceCells, PlannerMemory::compact>;
 using FirmwareLoop = hal::FirmwareLoop<kMapCells, kMapCells, FirmwarePlanner>;
 
-// The robot starts at cell (12, 12) of the map, facing +x.
+// The paper's S: the robot starts at cell (5, 5), facing +x.
 inline GridPose firmware_origin(const NavigatorConfig& config) {
-  return GridPose{12.5 * config.resolution_m, 12.5 * config.resolution_m, 0.0};
+  return GridPose{5.5 * config.resolution_m, 5.5 * config.resolution_m, 0.0};
 }
 
 }  // namespace safepath::firmware
