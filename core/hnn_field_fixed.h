@@ -13,7 +13,8 @@
 // than 2^-15 of it; check_params keeps b <= 1 - 1e-4, so after any
 // complete sweep every reached non-target cell still has a neighbour whose
 // contribution strictly exceeds its x (no local maxima, DESIGN.md).
-// All operations are monotone, so a cold-started field only rises.
+// A cell keeps max(old, new), so values never fall and the neighbour a
+// cell was compared against at its update is at least as large later.
 #pragma once
 
 #include <cmath>
@@ -76,11 +77,12 @@ class FixedHnnField {
       const Fixed sum = weighted_sum(i, flags[i]);
       if (sum.mantissa == 0) continue;  // no neighbour reached yet
       const Fixed updated = multiply(sum, coefficient_[coefficient_slot(dist_sq[i])]);
-      if (TrackRise) {
-        const Fixed old{mantissa_[i], exponent_[i]};
-        if (!less(old, updated)) continue;
-        max_rise = track_rise(max_rise, old, updated);
-      }
+      // Kept only when higher: truncation can make a recomputed value a
+      // unit lower than the one stored, and the ascent argument wants
+      // values that never fall.
+      const Fixed old{mantissa_[i], exponent_[i]};
+      if (!less(old, updated)) continue;
+      if (TrackRise) max_rise = track_rise(max_rise, old, updated);
       store(i, updated);
     }
     return max_rise;
@@ -123,17 +125,24 @@ class FixedHnnField {
     return a.exponent < b.exponent || (a.exponent == b.exponent && a.mantissa < b.mantissa);
   }
 
-  // Bit index of the leading one of v, for v in [2^27, 2^32).
+  // Bit index of the leading one of v, for v in [2^26, 2^32).
   static std::uint32_t leading_bit(std::uint32_t v) {
 #if defined(__GNUC__) && (!defined(__arm__) || defined(__ARM_FEATURE_CLZ))
     return 31u - static_cast<std::uint32_t>(__builtin_clz(v));
 #else
     // ARMv6-M has no CLZ instruction; four compares cover the range.
-    return 27u + (v >= (1u << 28)) + (v >= (1u << 29)) + (v >= (1u << 30)) + (v >= (1u << 31));
+    return 26u + (v >= (1u << 27)) + (v >= (1u << 28)) + (v >= (1u << 29)) + (v >= (1u << 30)) + (v >= (1u << 31));
 #endif
   }
+  // v >> shift for shift >= 0, 0 from 32 on. Callers' v is below 2^29, so
+  // clamping the shift at 31 gives the same 0; Armv7-M saturates in one
+  // instruction (usat), elsewhere a compare does it.
   static std::uint32_t shift_down(std::uint32_t v, std::int32_t shift) {
+#if defined(__ARM_FEATURE_SAT)
+    return v >> __builtin_arm_usat(shift, 5);
+#else
     return shift < 32 ? v >> shift : 0u;
+#endif
   }
 
   // a * b, both non-zero: the product of the mantissas lies in [2^30, 2^32).
@@ -152,41 +161,51 @@ class FixedHnnField {
       a = b;
       b = t;
     }
-    const std::uint32_t sum = (a.mantissa << 15) + shift_down(b.mantissa << 15, a.exponent - b.exponent);
+    const std::int32_t gap = a.exponent - b.exponent;
+    const std::uint32_t sum = (a.mantissa << 15) + (gap < 32 ? (b.mantissa << 15) >> gap : 0u);
     if (sum >= (1u << 31)) return Fixed{sum >> 16, a.exponent + 1};
     return Fixed{sum >> 15, a.exponent};
   }
 
-  // sum_j w0_ij x_j over the 8 neighbours (illegal diagonals excluded).
-  // Terms are scaled to the largest weighted exponent; each is below 2^29,
-  // so 8 of them fit 32 bits.
+  // sum_j w0_ij x_j over the 8 neighbours (illegal diagonals excluded), as
+  // a 32-bit sum scaled to the largest weighted exponent seen so far: a
+  // larger one shifts the partial sum down first. Each term is below 2^29,
+  // so 8 fit 32 bits. One pass with four live values per term suits the
+  // few registers of a Cortex-M (a separate max pass spills).
+  struct Accumulator {
+    std::uint32_t sum = 0;
+    std::int32_t top = kZeroExponent;
+    void add(std::uint32_t term, std::int32_t exponent) {
+      if (exponent > top) {
+        sum = shift_down(sum, exponent - top) + term;
+        top = exponent;
+      } else {
+        sum += shift_down(term, top - exponent);
+      }
+    }
+  };
+
   Fixed weighted_sum(std::size_t i, std::uint8_t flags) const {
     constexpr std::ptrdiff_t kStride = Shape::kStride;
     const std::int32_t* diagonal_offset = diagonal_offset_[flags >> cell_flag::kDiagonalShift];
-    const std::size_t e = i + 1, w = i - 1, s = i + kStride, n = i - kStride;
-    // Diagonal directions 4..7: SE, NE, SW, NW (grid.h).
-    const std::size_t se = s + 1, ne = n + 1, sw = s - 1, nw = n - 1;
-    const std::int32_t x_e = exponent_[e], x_w = exponent_[w], x_s = exponent_[s], x_n = exponent_[n];
-    const std::int32_t x_se = exponent_[se] + diagonal_offset[0];
-    const std::int32_t x_ne = exponent_[ne] + diagonal_offset[1];
-    const std::int32_t x_sw = exponent_[sw] + diagonal_offset[2];
-    const std::int32_t x_nw = exponent_[nw] + diagonal_offset[3];
-    std::int32_t top = x_e > x_w ? x_e : x_w;
-    top = x_s > top ? x_s : top;
-    top = x_n > top ? x_n : top;
-    top = x_se > top ? x_se : top;
-    top = x_ne > top ? x_ne : top;
-    top = x_sw > top ? x_sw : top;
-    top = x_nw > top ? x_nw : top;
-    if (top < kZeroThreshold) return Fixed{0, kZeroExponent};
+    const std::int32_t* e = exponent_ + i;
+    const std::uint16_t* m = mantissa_ + i;
     const std::uint32_t wd = diagonal_.mantissa;
-    std::uint32_t sum = shift_down(mantissa_[e] << 12, top - x_e) + shift_down(mantissa_[w] << 12, top - x_w) +
-                        shift_down(mantissa_[s] << 12, top - x_s) + shift_down(mantissa_[n] << 12, top - x_n);
-    sum += shift_down((mantissa_[se] * wd) >> 3, top - x_se) + shift_down((mantissa_[ne] * wd) >> 3, top - x_ne) +
-           shift_down((mantissa_[sw] * wd) >> 3, top - x_sw) + shift_down((mantissa_[nw] * wd) >> 3, top - x_nw);
-    // sum = (sum_j w0 x_j) * 2^(27 - top), and sum >= 2^27 (the top term).
-    const std::uint32_t lead = leading_bit(sum);
-    return Fixed{sum >> (lead - 15), top + static_cast<std::int32_t>(lead) - 27};
+    Accumulator acc;
+    acc.add(static_cast<std::uint32_t>(m[1]) << 12, e[1]);
+    acc.add(static_cast<std::uint32_t>(m[-1]) << 12, e[-1]);
+    acc.add(static_cast<std::uint32_t>(m[kStride]) << 12, e[kStride]);
+    acc.add(static_cast<std::uint32_t>(m[-kStride]) << 12, e[-kStride]);
+    // Diagonal directions 4..7: SE, NE, SW, NW (grid.h).
+    acc.add((m[kStride + 1] * wd) >> 3, e[kStride + 1] + diagonal_offset[0]);
+    acc.add((m[-kStride + 1] * wd) >> 3, e[-kStride + 1] + diagonal_offset[1]);
+    acc.add((m[kStride - 1] * wd) >> 3, e[kStride - 1] + diagonal_offset[2]);
+    acc.add((m[-kStride - 1] * wd) >> 3, e[-kStride - 1] + diagonal_offset[3]);
+    if (acc.top < kZeroThreshold || acc.sum == 0) return Fixed{0, kZeroExponent};
+    // sum = (sum_j w0 x_j) * 2^(27 - top), and sum >= 2^27: the term that
+    // set the final top went in unshifted. Below 2^32: 8 terms below 2^29.
+    const std::uint32_t lead = leading_bit(acc.sum);
+    return Fixed{acc.sum >> (lead - 15), acc.top + static_cast<std::int32_t>(lead) - 27};
   }
 
   // x_T = I/A + (m/A) ws_T sum_j w0_Tj x_j.

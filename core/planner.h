@@ -193,17 +193,21 @@ class Planner {
       }
     }
     // Diagonal legality: the diagonal cell and both cells beside the move
-    // are free (no corner cutting). Rows are copied as 0/1 "free" bytes so
-    // the loop reads and writes different arrays (and vectorises).
+    // are free (no corner cutting). Rows are copied as 0/1 "free" bytes, each
+    // once into a rolling window of three, so the loop reads and writes
+    // different arrays (and vectorises).
+    const auto copy_free_row = [this, columns](std::size_t y) {
+      const std::uint8_t* __restrict source = flags_ + y * kStride;
+      std::uint8_t* __restrict target = free_rows_[y % 3];
+      for (std::size_t x = 0; x < columns; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
+    };
+    copy_free_row(0);
+    copy_free_row(1);
     for (std::size_t y = 1; y <= height; ++y) {
-      for (int r = 0; r < 3; ++r) {
-        const std::uint8_t* __restrict source = flags_ + (y + static_cast<std::size_t>(r) - 1) * kStride;
-        std::uint8_t* __restrict target = free_rows_[r];
-        for (std::size_t x = 0; x < columns; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
-      }
-      const std::uint8_t* __restrict n = free_rows_[0];
-      const std::uint8_t* __restrict c = free_rows_[1];
-      const std::uint8_t* __restrict s = free_rows_[2];
+      copy_free_row(y + 1);
+      const std::uint8_t* __restrict n = free_rows_[(y - 1) % 3];
+      const std::uint8_t* __restrict c = free_rows_[y % 3];
+      const std::uint8_t* __restrict s = free_rows_[(y + 1) % 3];
       std::uint8_t* __restrict row = flags_ + y * kStride;
       for (std::size_t x = 1; x <= width; ++x) {
         const unsigned here = c[x];

@@ -102,6 +102,37 @@ void check_planner() {
     print_number(instructions);
     print(" instructions\n");
   }
+  // The first world again, phase by phase (a full replan).
+  const target::PlannerCase& pc = golden::kPlannerCases[0];
+  g_planner.clear_map();
+  for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
+    if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
+      (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
+    }
+  }
+  instruction_counter_start();
+  g_planner.update_map();
+  const std::uint64_t edt = instructions_elapsed();
+  instruction_counter_start();
+  g_planner.update_order(pc.goal);
+  const std::uint64_t cdt = instructions_elapsed();
+  instruction_counter_start();
+  (void)g_planner.run_sweeps(SweepBudget{});
+  const std::uint64_t sweeps = instructions_elapsed();
+  instruction_counter_start();
+  (void)g_planner.extract_path(pc.start);
+  const std::uint64_t path = instructions_elapsed();
+  print("phase planner_office_instructions: edt+cspace ");
+  print_number(edt);
+  print(", cdt+reset ");
+  print_number(cdt);
+  print(", 2 sweeps ");
+  print_number(sweeps);
+  print(" (");
+  print_number(sweeps / 2 / (g_planner.reachable_count() ? g_planner.reachable_count() : 1));
+  print(" per cell), path ");
+  print_number(path);
+  print("\n");
   print("phase planner_worlds_instructions: ");
   print_number(total);
   print("\n");
