@@ -87,6 +87,62 @@ class DistanceTransform {
   // are exact, and the budget keeps the window search O(N) overall.
   static constexpr std::int64_t kWindowBudget = 8;
 
+ public:
+  // Saturating transforms only: recomputes the cells of the rectangle
+  // [x0, x1] x [y0, y1] (padded coordinates) after obstacles changed inside
+  // it shrunk by kReach. Saturated values say nothing beyond kReach cells,
+  // so each cell's value depends on obstacles within kReach of it only;
+  // the obstacles read span the rectangle grown by kReach, clipped to the
+  // top-left `columns` x `rows` (the wall ring bounds it). Same values as
+  // compute() on those cells, at a cost that grows with the rectangle.
+  static constexpr std::int32_t kReach = 16;  // 16^2 > 255: beyond every saturated value
+  void update_window(const std::uint8_t* flags, DistSq* dist_sq, std::int32_t x0, std::int32_t y0, std::int32_t x1,
+                     std::int32_t y1, std::int32_t columns, std::int32_t rows) {
+    static_assert(kSaturated && sizeof(DistSq) == 1, "windowed updates need saturating byte distances");
+    constexpr std::int32_t kStride = Shape::kStride;
+    const std::int32_t cx0 = x0 - kReach < 0 ? 0 : x0 - kReach;
+    const std::int32_t cx1 = x1 + kReach > columns - 1 ? columns - 1 : x1 + kReach;
+    const std::int32_t cy0 = y0 - kReach < 0 ? 0 : y0 - kReach;
+    const std::int32_t cy1 = y1 + kReach > rows - 1 ? rows - 1 : y1 + kReach;
+    const auto obstacle = [flags](std::int32_t x, std::int32_t y) {
+      return (flags[static_cast<std::size_t>(y) * kStride + static_cast<std::size_t>(x)] & cell_flag::kObstacle) != 0;
+    };
+    // Per column: rows since the last obstacle above (clamped at kReach),
+    // and the next obstacle row at or below (-1: none found yet) from a
+    // forward scan that never moves back, so O(1) per cell over the window.
+    for (std::int32_t x = cx0; x <= cx1; ++x) {
+      std::int32_t up = kReach;
+      for (std::int32_t y = cy0; y < y0; ++y) up = obstacle(x, y) ? 0 : (up < kReach ? up + 1 : kReach);
+      window_up_[x] = up;
+      window_below_[x] = -1;
+      window_scanned_[x] = y0 - 1;
+    }
+    const std::int32_t segment = cx1 - cx0 + 1;
+    for (std::int32_t y = y0; y <= y1; ++y) {
+      for (std::int32_t x = cx0; x <= cx1; ++x) {
+        window_up_[x] = obstacle(x, y) ? 0 : (window_up_[x] < kReach ? window_up_[x] + 1 : kReach);
+        if (window_below_[x] >= 0 && window_below_[x] < y) window_below_[x] = -1;  // passed it
+        if (window_below_[x] < 0) {
+          const std::int32_t last = y + kReach < cy1 ? y + kReach : cy1;
+          std::int32_t r = window_scanned_[x] + 1 > y ? window_scanned_[x] + 1 : y;
+          for (; r <= last && window_below_[x] < 0; ++r) {
+            if (obstacle(x, r)) window_below_[x] = r;
+          }
+          window_scanned_[x] = r - 1 > window_scanned_[x] ? r - 1 : window_scanned_[x];
+        }
+        const std::int32_t down = window_below_[x] >= 0 ? window_below_[x] - y : kReach;
+        const std::int32_t g = window_up_[x] < down ? window_up_[x] : down;
+        column_distance_[x - cx0] = g < kReach ? g : kReach;
+      }
+      DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
+      // The row pass on the window's columns into scratch, then the
+      // rectangle's part back.
+      row_by_window(window_row_, segment);
+      for (std::int32_t x = x0; x <= x1; ++x) row[x] = window_row_[x - cx0];
+    }
+  }
+
+ private:
   // Only x' with |x - x'| < g(x) can beat g(x)^2, and the border columns
   // (g = 0) bound the search at the row ends.
   void row_by_window(DistSq* row, const std::int32_t columns) {
@@ -158,6 +214,13 @@ class DistanceTransform {
   }
 
   std::int32_t column_distance_[Shape::kStride] = {};
+  // update_window's per-column scan state and row scratch (byte
+  // distances only; one element for the other types).
+  static constexpr std::size_t kWindowColumns = kSaturated ? Shape::kStride : 1;
+  std::int32_t window_up_[kWindowColumns] = {};
+  std::int32_t window_below_[kWindowColumns] = {};
+  std::int32_t window_scanned_[kWindowColumns] = {};
+  DistSq window_row_[kWindowColumns] = {};
   std::int32_t column_square_[Shape::kStride] = {};
   std::int32_t envelope_site_[Shape::kStride] = {};
   std::int32_t envelope_start_[Shape::kStride] = {};

@@ -95,7 +95,7 @@ class Planner {
     params_ = params;
     field_.set_params(params_);
     field_stale_ = true;
-    if (radius_changed) map_dirty_ = true;
+    if (radius_changed) mark_whole_map_dirty();
     return check;
   }
   const HnnParams& params() const { return params_; }
@@ -117,7 +117,7 @@ class Planner {
       dist_sq_[i] = 0;
     }
     field_.reset();  // the whole grid: later resets cover only the active map
-    map_dirty_ = true;
+    mark_whole_map_dirty();
     field_stale_ = true;
     return true;
   }
@@ -135,6 +135,11 @@ class Planner {
     f = obstacle ? static_cast<std::uint8_t>(f | cell_flag::kObstacle)
                  : static_cast<std::uint8_t>(f & ~cell_flag::kObstacle);
     map_dirty_ = true;
+    // Padded coordinates of the changed cells' bounding box.
+    if (c.x + 1 < dirty_x0_) dirty_x0_ = c.x + 1;
+    if (c.x + 1 > dirty_x1_) dirty_x1_ = c.x + 1;
+    if (c.y + 1 < dirty_y0_) dirty_y0_ = c.y + 1;
+    if (c.y + 1 > dirty_y1_) dirty_y1_ = c.y + 1;
     if (obstacle) field_stale_ = true;  // an added obstacle makes the old field a super-solution
     return true;
   }
@@ -143,7 +148,7 @@ class Planner {
   // Makes the next decision redo everything (EDT, CDT, cold field), as if
   // the whole map had changed; benchmarks use it to time full replans.
   void force_full_replan() {
-    map_dirty_ = true;
+    mark_whole_map_dirty();
     field_stale_ = true;
   }
 
@@ -171,54 +176,43 @@ class Planner {
   }
 
   // EDT and C-space growth, only when the map changed since the last call.
+  // Compact planners' distances saturate within DistanceTransform::kReach
+  // cells, so when few cells changed they redo only the rectangle those
+  // cells can influence (the same result; a tick's few sonar changes then
+  // cost a fraction of a full transform).
   void update_map() {
     if (!map_dirty_) return;
-    edt_.compute(flags_, dist_sq_, active_columns(), active_rows());
-    // d < r  <=>  d^2 < ceil(r^2) for integer d^2.
-    const double radius = params_.robot_radius_cells;
-    const std::uint64_t grown_below = static_cast<std::uint64_t>(std::ceil(radius * radius));
-    // Locals, not members, bound the loops: byte stores may alias members.
-    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
-    const std::size_t columns = static_cast<std::size_t>(active_columns());
-    const std::size_t rows = static_cast<std::size_t>(active_rows());
-    const std::size_t width = static_cast<std::size_t>(width_);
-    const std::size_t height = static_cast<std::size_t>(height_);
-    for (std::size_t y = 0; y < rows; ++y) {
-      std::uint8_t* __restrict flags = flags_ + y * kStride;
-      const DistSq* __restrict dist_sq = dist_sq_ + y * kStride;
-      for (std::size_t x = 0; x < columns; ++x) {
-        const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[x] & cell_flag::kObstacle);
-        const std::uint8_t grown = (!obstacle && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
-        flags[x] = static_cast<std::uint8_t>(obstacle | grown);
+    const std::int32_t columns = active_columns();
+    const std::int32_t rows = active_rows();
+    bool whole = whole_map_dirty_ || dirty_x0_ > dirty_x1_;
+    std::int32_t x0 = 0, y0 = 0, x1 = columns - 1, y1 = rows - 1;
+    if constexpr (DistanceTransform<W, H, DistSq>::kSaturated) {
+      constexpr std::int32_t kReach = DistanceTransform<W, H, DistSq>::kReach;
+      if (!whole) {
+        x0 = dirty_x0_ - kReach < 0 ? 0 : dirty_x0_ - kReach;
+        y0 = dirty_y0_ - kReach < 0 ? 0 : dirty_y0_ - kReach;
+        x1 = dirty_x1_ + kReach > columns - 1 ? columns - 1 : dirty_x1_ + kReach;
+        y1 = dirty_y1_ + kReach > rows - 1 ? rows - 1 : dirty_y1_ + kReach;
+        // A window's row pass searches up to kReach either side; past
+        // about a third of the map the whole transform is cheaper.
+        whole = 3 * (x1 - x0 + 1) * (y1 - y0 + 1) > columns * rows;
       }
+      if (!whole) edt_.update_window(flags_, dist_sq_, x0, y0, x1, y1, columns, rows);
+    } else {
+      whole = true;
     }
-    // Diagonal legality: the diagonal cell and both cells beside the move
-    // are free (no corner cutting). Rows are copied as 0/1 "free" bytes, each
-    // once into a rolling window of three, so the loop reads and writes
-    // different arrays (and vectorises).
-    const auto copy_free_row = [this, columns](std::size_t y) {
-      const std::uint8_t* __restrict source = flags_ + y * kStride;
-      std::uint8_t* __restrict target = free_rows_[y % 3];
-      for (std::size_t x = 0; x < columns; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
-    };
-    copy_free_row(0);
-    copy_free_row(1);
-    for (std::size_t y = 1; y <= height; ++y) {
-      copy_free_row(y + 1);
-      const std::uint8_t* __restrict n = free_rows_[(y - 1) % 3];
-      const std::uint8_t* __restrict c = free_rows_[y % 3];
-      const std::uint8_t* __restrict s = free_rows_[(y + 1) % 3];
-      std::uint8_t* __restrict row = flags_ + y * kStride;
-      for (std::size_t x = 1; x <= width; ++x) {
-        const unsigned here = c[x];
-        const unsigned e = c[x + 1];
-        const unsigned w = c[x - 1];
-        const unsigned bits = (here & s[x] & e & s[x + 1]) | ((here & n[x] & e & n[x + 1]) << 1) |
-                              ((here & s[x] & w & s[x - 1]) << 2) | ((here & n[x] & w & n[x - 1]) << 3);
-        row[x] = static_cast<std::uint8_t>(row[x] | (bits << cell_flag::kDiagonalShift));
-      }
+    if (whole) {
+      x0 = y0 = 0;
+      x1 = columns - 1;
+      y1 = rows - 1;
+      edt_.compute(flags_, dist_sq_, columns, rows);
     }
+    grow_and_legalise(x0, y0, x1, y1);
+    last_map_update_cells_ = static_cast<std::size_t>(x1 - x0 + 1) * static_cast<std::size_t>(y1 - y0 + 1);
     map_dirty_ = false;
+    whole_map_dirty_ = false;
+    dirty_x0_ = dirty_y0_ = kNoDirtyLow;
+    dirty_x1_ = dirty_y1_ = kNoDirtyHigh;
     order_stale_ = true;
   }
 
@@ -289,6 +283,8 @@ class Planner {
   double path_min_clearance() const { return min_clearance(path_, dist_sq_); }
   const SweepReport& last_sweeps() const { return last_report_; }
   std::uint32_t field_sweeps() const { return field_sweeps_; }
+  // Padded cells the last map update recomputed (all of them, or a window).
+  std::size_t last_map_update_cells() const { return last_map_update_cells_; }
   bool ascent_failed() const { return ascent_failed_; }
   std::size_t reachable_count() const { return cdt_.reachable_count(); }
 
@@ -320,6 +316,68 @@ class Planner {
   }
 
  private:
+  static constexpr std::int32_t kNoDirtyLow = 1 << 30;
+  static constexpr std::int32_t kNoDirtyHigh = -(1 << 30);
+
+  void mark_whole_map_dirty() {
+    map_dirty_ = true;
+    whole_map_dirty_ = true;
+  }
+
+  // C-space growth on the padded rectangle [x0, x1] x [y0, y1] whose
+  // distances changed, then diagonal legality on it grown by one cell (a
+  // cell's diagonals depend on its neighbours' blocked state).
+  void grow_and_legalise(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) {
+    // d < r  <=>  d^2 < ceil(r^2) for integer d^2.
+    const double radius = params_.robot_radius_cells;
+    const std::uint64_t grown_below = static_cast<std::uint64_t>(std::ceil(radius * radius));
+    // Locals, not members, bound the loops: byte stores may alias members.
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    const std::size_t first_column = static_cast<std::size_t>(x0);
+    const std::size_t last_column = static_cast<std::size_t>(x1);
+    for (std::size_t y = static_cast<std::size_t>(y0); y <= static_cast<std::size_t>(y1); ++y) {
+      std::uint8_t* __restrict flags = flags_ + y * kStride;
+      const DistSq* __restrict dist_sq = dist_sq_ + y * kStride;
+      for (std::size_t x = first_column; x <= last_column; ++x) {
+        const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[x] & cell_flag::kObstacle);
+        const std::uint8_t grown = (!obstacle && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
+        flags[x] = static_cast<std::uint8_t>(obstacle | grown);
+      }
+    }
+    // Diagonal legality: the diagonal cell and both cells beside the move
+    // are free (no corner cutting). Rows are copied as 0/1 "free" bytes, each
+    // once into a rolling window of three, so the loop reads and writes
+    // different arrays (and vectorises). Only map cells (not the wall ring)
+    // get diagonal bits.
+    const std::size_t dx0 = static_cast<std::size_t>(x0 > 1 ? x0 - 1 : 1);
+    const std::size_t dx1 = static_cast<std::size_t>(x1 + 1 < width_ ? x1 + 1 : width_);
+    const std::size_t dy0 = static_cast<std::size_t>(y0 > 1 ? y0 - 1 : 1);
+    const std::size_t dy1 = static_cast<std::size_t>(y1 + 1 < height_ ? y1 + 1 : height_);
+    const auto copy_free_row = [this, dx0, dx1](std::size_t y) {
+      const std::uint8_t* __restrict source = flags_ + y * kStride;
+      std::uint8_t* __restrict target = free_rows_[y % 3];
+      for (std::size_t x = dx0 - 1; x <= dx1 + 1; ++x) target[x] = (source[x] & cell_flag::kBlocked) ? 0 : 1;
+    };
+    copy_free_row(dy0 - 1);
+    copy_free_row(dy0);
+    constexpr std::uint8_t kKeep = static_cast<std::uint8_t>((1u << cell_flag::kDiagonalShift) - 1u);
+    for (std::size_t y = dy0; y <= dy1; ++y) {
+      copy_free_row(y + 1);
+      const std::uint8_t* __restrict n = free_rows_[(y - 1) % 3];
+      const std::uint8_t* __restrict c = free_rows_[y % 3];
+      const std::uint8_t* __restrict s = free_rows_[(y + 1) % 3];
+      std::uint8_t* __restrict row = flags_ + y * kStride;
+      for (std::size_t x = dx0; x <= dx1; ++x) {
+        const unsigned here = c[x];
+        const unsigned e = c[x + 1];
+        const unsigned w = c[x - 1];
+        const unsigned bits = (here & s[x] & e & s[x + 1]) | ((here & n[x] & e & n[x + 1]) << 1) |
+                              ((here & s[x] & w & s[x - 1]) << 2) | ((here & n[x] & w & n[x - 1]) << 3);
+        row[x] = static_cast<std::uint8_t>((row[x] & kKeep) | (bits << cell_flag::kDiagonalShift));
+      }
+    }
+  }
+
   // The map and its wall ring within the padded grid.
   std::int32_t active_columns() const { return width_ + 2; }
   std::int32_t active_rows() const { return height_ + 2; }
@@ -363,8 +421,12 @@ class Planner {
   int height_ = H;
   Index goal_index_ = Shape::kNoIndex;
   std::uint32_t field_sweeps_ = 0;
+  std::size_t last_map_update_cells_ = 0;
   bool params_valid_ = false;
   bool map_dirty_ = true;
+  bool whole_map_dirty_ = true;
+  std::int32_t dirty_x0_ = kNoDirtyLow, dirty_y0_ = kNoDirtyLow;
+  std::int32_t dirty_x1_ = kNoDirtyHigh, dirty_y1_ = kNoDirtyHigh;
   bool order_stale_ = true;
   bool field_stale_ = true;
   bool ascent_failed_ = false;

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <memory>
+#include <random>
 
 #include "core/planner.h"
 #include "port_posix/cli/planner_capacity.h"
@@ -69,4 +70,43 @@ TEST_CASE("EDT is exact on open maps too (lower-envelope rows)", "[core][edt]") 
       }
     }
   }
+}
+
+TEST_CASE("Compact planners' windowed map updates equal a full recompute after every edit", "[core][edt]") {
+  constexpr int kW = 120, kH = 90;
+  using Compact = Planner<kW, kH, kW * kH, 15, PlannerMemory::compact>;
+  auto incremental = std::make_unique<Compact>();
+  auto full = std::make_unique<Compact>();
+  HnnParams params;
+  params.robot_radius_cells = 2.5;
+  REQUIRE(incremental->set_params(params) == ParamCheck::ok);
+  REQUIRE(full->set_params(params) == ParamCheck::ok);
+  std::mt19937 rng(11);
+  std::size_t windowed_edits = 0;
+  for (int round = 0; round < 300; ++round) {
+    // A burst of edits close together (a sonar sweep), sometimes spread out.
+    const int cx = static_cast<int>(rng() % kW), cy = static_cast<int>(rng() % kH);
+    const int spread = round % 7 == 0 ? 40 : 3;
+    const int edits = 1 + static_cast<int>(rng() % 6);
+    for (int k = 0; k < edits; ++k) {
+      const Cell c{cx + static_cast<int>(rng() % (2 * spread + 1)) - spread, cy + static_cast<int>(rng() % (2 * spread + 1)) - spread};
+      const bool obstacle = rng() % 3 != 0;
+      incremental->set_obstacle(c, obstacle);
+      full->set_obstacle(c, obstacle);
+    }
+    incremental->update_map();
+    windowed_edits += incremental->last_map_update_cells() < static_cast<std::size_t>((kW + 2) * (kH + 2)) ? 1 : 0;
+    full->force_full_replan();
+    full->update_map();
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
+        const Cell c{x, y};
+        INFO("round " << round << " cell " << x << "," << y);
+        REQUIRE(incremental->clearance(c) == full->clearance(c));
+        REQUIRE(incremental->blocked(c) == full->blocked(c));
+        for (int d = 0; d < 8; ++d) REQUIRE(incremental->move_legal(c, d) == full->move_legal(c, d));
+      }
+    }
+  }
+  CHECK(windowed_edits > 200);
 }
