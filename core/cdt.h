@@ -40,6 +40,7 @@ class ConstrainedDistance {
     flags[target] = static_cast<std::uint8_t>(flags[target] | cell_flag::kReached);
     order_[order_count_++] = target;
     constexpr std::uint8_t kClosed = cell_flag::kBlocked | cell_flag::kReached;
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
     // Every free cell enters the queue at most once: the loop is bounded by W*H.
     std::size_t class_end = 1;  // the queue holds all of the next class once head reaches this
     std::size_t count = 1;      // a local: stores to flags may alias members
@@ -48,13 +49,18 @@ class ConstrainedDistance {
         interleave(head, count);
         class_end = count;
       }
-      const Index cell = order_[head];
-      for (int direction = 0; direction < kOrthogonalCount; ++direction) {
-        const Index neighbour = static_cast<Index>(cell + Shape::kOffset[direction]);
-        if (flags[neighbour] & kClosed) continue;
+      const std::size_t cell = order_[head];
+      // The four orthogonal neighbours, unrolled: constant offsets keep the
+      // loop to a few instructions per neighbour on small cores.
+      const auto visit = [flags, this, &count](std::size_t neighbour) {
+        if (flags[neighbour] & kClosed) return;
         flags[neighbour] = static_cast<std::uint8_t>(flags[neighbour] | cell_flag::kReached);
-        order_[count++] = neighbour;
-      }
+        order_[count++] = static_cast<Index>(neighbour);
+      };
+      visit(cell + 1);
+      visit(cell - 1);
+      visit(cell + kStride);
+      visit(cell - kStride);
     }
     order_count_ = count;
     return order_count_;

@@ -94,6 +94,9 @@ class Navigator {
   void reset_map() {
     himm_.clear();
     planner_.clear_map();
+    // The whole-map distance transform now, at set-up, so the control
+    // loop's ticks only redo what their sonar readings changed.
+    planner_.update_map();
     for (double& r : last_range_mm_) r = 5000.0;  // nothing seen ahead yet
   }
   // The map pose at which the robot's odometry reads (0, 0, 0).
