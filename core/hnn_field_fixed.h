@@ -32,8 +32,11 @@ class FixedHnnField {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
-  static constexpr std::size_t kCoefficientCount =
-      static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
+  // Safety coefficients by squared obstacle distance. With byte distances
+  // (compact planners) the table covers every byte value, so the sweep
+  // indexes it without a clamp.
+  static constexpr std::size_t kSafetyCount = static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
+  static constexpr std::size_t kCoefficientCount = kSafetyCount > 256 ? kSafetyCount : 256;
   static constexpr std::int32_t kZeroExponent = ExtFloat::kZeroExponent;
   static constexpr std::int32_t kZeroThreshold = ExtFloat::kZeroThreshold;
 
@@ -173,9 +176,9 @@ class FixedHnnField {
   // so 8 fit 32 bits. One pass with four live values per term suits the
   // few registers of a Cortex-M (a separate max pass spills).
   struct Accumulator {
-    std::uint32_t sum = 0;
-    std::int32_t top = kZeroExponent;
-    void add(std::uint32_t term, std::int32_t exponent) {
+    std::uint32_t sum;
+    std::int32_t top;
+    __attribute__((always_inline)) void add(std::uint32_t term, std::int32_t exponent) {
       if (exponent > top) {
         sum = shift_down(sum, exponent - top) + term;
         top = exponent;
@@ -185,14 +188,13 @@ class FixedHnnField {
     }
   };
 
-  Fixed weighted_sum(std::size_t i, std::uint8_t flags) const {
+  __attribute__((always_inline)) Fixed weighted_sum(std::size_t i, std::uint8_t flags) const {
     constexpr std::ptrdiff_t kStride = Shape::kStride;
     const std::int32_t* diagonal_offset = diagonal_offset_[flags >> cell_flag::kDiagonalShift];
     const std::int32_t* e = exponent_ + i;
     const std::uint16_t* m = mantissa_ + i;
     const std::uint32_t wd = diagonal_.mantissa;
-    Accumulator acc;
-    acc.add(static_cast<std::uint32_t>(m[1]) << 12, e[1]);
+    Accumulator acc{static_cast<std::uint32_t>(m[1]) << 12, e[1]};
     acc.add(static_cast<std::uint32_t>(m[-1]) << 12, e[-1]);
     acc.add(static_cast<std::uint32_t>(m[kStride]) << 12, e[kStride]);
     acc.add(static_cast<std::uint32_t>(m[-kStride]) << 12, e[-kStride]);
