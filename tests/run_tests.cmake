@@ -1,6 +1,11 @@
 # Builds and runs every test on a fresh Debian 12 machine with only g++ and
 # cmake: installs Debian's catch2 when it is missing, then configures, builds
-# and tests the `host` preset and the `host-asan` (ASan + UBSan) preset.
+# and tests the `host` preset and the `host-asan` (ASan + UBSan) preset;
+# then installs the Arm cross toolchain and QEMU when missing and does the
+# same for the `cortex-m4f` and `cortex-m0plus` presets (firmware image,
+# on-target tests under QEMU, heap ban, budgets). When those packages cannot
+# be installed the host results stand and the cross part says why it was
+# skipped; SAFEPATH_REQUIRE_CROSS=ON (or CI=true) makes that a failure.
 #   cmake -P tests/run_tests.cmake
 cmake_minimum_required(VERSION 3.25)
 get_filename_component(SOURCE_DIR "${CMAKE_CURRENT_LIST_DIR}/.." ABSOLUTE)
@@ -13,7 +18,10 @@ function(run)
   endif()
 endfunction()
 
-function(ensure_debian_packages)
+# Sets `result` to TRUE when every package is installed afterwards, else
+# FALSE with `reason` saying why not.
+function(try_debian_packages result reason)
+  set(${result} FALSE PARENT_SCOPE)
   set(missing "")
   foreach(package IN LISTS ARGN)
     execute_process(COMMAND dpkg-query -W -f=\${Status} ${package} OUTPUT_VARIABLE state ERROR_QUIET)
@@ -22,16 +30,37 @@ function(ensure_debian_packages)
     endif()
   endforeach()
   if(NOT missing)
+    set(${result} TRUE PARENT_SCOPE)
     return()
   endif()
   set(sudo "")
   execute_process(COMMAND id -u OUTPUT_VARIABLE uid OUTPUT_STRIP_TRAILING_WHITESPACE)
   if(NOT uid STREQUAL "0")
-    set(sudo sudo)
+    find_program(SUDO sudo)
+    if(NOT SUDO)
+      set(${reason} "not root and no sudo to install ${missing}" PARENT_SCOPE)
+      return()
+    endif()
+    set(sudo ${SUDO})
   endif()
   message(STATUS "installing Debian packages: ${missing}")
-  run(${sudo} apt-get update -qq)
-  run(${sudo} env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends ${missing})
+  execute_process(COMMAND ${sudo} apt-get update -qq RESULT_VARIABLE rc)
+  if(rc EQUAL 0)
+    execute_process(COMMAND ${sudo} env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends
+                            ${missing} RESULT_VARIABLE rc)
+  endif()
+  if(NOT rc EQUAL 0)
+    set(${reason} "apt-get could not install ${missing} (exit ${rc})" PARENT_SCOPE)
+    return()
+  endif()
+  set(${result} TRUE PARENT_SCOPE)
+endfunction()
+
+function(ensure_debian_packages)
+  try_debian_packages(ready reason ${ARGN})
+  if(NOT ready)
+    message(FATAL_ERROR "${reason}")
+  endif()
 endfunction()
 
 ensure_debian_packages(catch2)
@@ -41,4 +70,25 @@ foreach(preset host host-asan)
   run(${CMAKE_COMMAND} --build --preset ${preset})
   run(${CMAKE_CTEST_COMMAND} --preset ${preset})
 endforeach()
-message(STATUS "all test presets passed")
+
+set(require_cross OFF)
+if(SAFEPATH_REQUIRE_CROSS OR "$ENV{CI}" STREQUAL "true")
+  set(require_cross ON)
+endif()
+try_debian_packages(cross_ready cross_reason gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev
+                    qemu-system-arm)
+if(NOT cross_ready)
+  if(require_cross)
+    message(FATAL_ERROR "cross tests required but impossible: ${cross_reason}")
+  endif()
+  message(WARNING "host tests passed; cross tests SKIPPED: ${cross_reason}")
+  return()
+endif()
+foreach(preset cortex-m4f cortex-m0plus)
+  message(STATUS "==== preset ${preset}")
+  run(${CMAKE_COMMAND} --preset ${preset})
+  run(${CMAKE_COMMAND} --build --preset ${preset})
+  run(${CMAKE_CTEST_COMMAND} --preset ${preset})
+  run(${CMAKE_COMMAND} --build --preset ${preset} --target size-report)
+endforeach()
+message(STATUS "all test presets passed, host and cross")

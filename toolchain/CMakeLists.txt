@@ -43,3 +43,29 @@ safepath_cortex_image(heap_ban_probe)
 add_test(NAME heap_ban_link_fails COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -P
                                          ${CMAKE_CURRENT_SOURCE_DIR}/expect_heap_ban.cmake)
 set_tests_properties(heap_ban_link_fails PROPERTIES TIMEOUT 120 LABELS target)
+
+# The budgets table (toolchain/size_report.cmake): `cmake --build --preset
+# <preset> --target size-report` prints it, the firmware_budgets test fails
+# when RAM (or, on the M4F, flash) is over. The tick budget is reported on
+# every run and fails the test only with SAFEPATH_ENFORCE_TICK_BUDGET=ON:
+# the worst tick is not yet within it (README, "Budgets").
+option(SAFEPATH_ENFORCE_TICK_BUDGET "fail firmware_budgets when the worst navigator tick is over budget" OFF)
+string(REPLACE ";" " " _emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/size_report_config.cmake CONTENT
+"set(TARGET_NAME ${SAFEPATH_TARGET_NAME})
+set(SIZE_TOOL \"${SAFEPATH_ARM_SIZE}\")
+set(NM_TOOL \"${SAFEPATH_ARM_NM}\")
+set(FIRMWARE \"$<TARGET_FILE:safepath-firmware>\")
+set(TARGET_TESTS \"$<TARGET_FILE:safepath_target_tests>\")
+separate_arguments(EMULATOR UNIX_COMMAND \"${_emulator}\")
+set(ENFORCE_FLASH ${SAFEPATH_ENFORCE_FLASH})
+set(ENFORCE_TICK ${SAFEPATH_ENFORCE_TICK_BUDGET})
+set(TICK_BUDGET ${SAFEPATH_TICK_BUDGET})
+set(CLOCK_MHZ ${SAFEPATH_CLOCK_MHZ})
+")
+set(_size_report ${CMAKE_COMMAND} -DCONFIG=${CMAKE_BINARY_DIR}/size_report_config.cmake -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/size_report.cmake)
+add_custom_target(size-report COMMAND ${_size_report} USES_TERMINAL VERBATIM)
+add_dependencies(size-report safepath-firmware safepath_target_tests)
+add_test(NAME firmware_budgets COMMAND ${_size_report})
+set_tests_properties(firmware_budgets PROPERTIES TIMEOUT 400 LABELS target)

@@ -23,6 +23,7 @@ set(CMAKE_EXECUTABLE_SUFFIX_CXX .elf)
 set(CMAKE_EXECUTABLE_SUFFIX_C .elf)
 
 find_program(SAFEPATH_ARM_SIZE arm-none-eabi-size)
+find_program(SAFEPATH_ARM_NM arm-none-eabi-nm)
 find_program(SAFEPATH_QEMU_ARM qemu-system-arm)
 
 # CTest prepends this to every test whose command is a target: the image

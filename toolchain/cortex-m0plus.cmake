@@ -6,4 +6,9 @@ set(SAFEPATH_ARM_CPU_FLAGS "-mcpu=cortex-m0plus -mthumb")
 set(SAFEPATH_TARGET_NAME cortex-m0plus)
 set(SAFEPATH_QEMU_MACHINE mps2-an385)
 set(SAFEPATH_BOARD mps2)
+# Budgets of the size report (toolchain/size_report.cmake): the part's
+# clock and the worst navigator tick allowed, in instructions.
+set(SAFEPATH_CLOCK_MHZ 48)
+set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
+set(SAFEPATH_TICK_BUDGET 4800000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

@@ -3,4 +3,9 @@ set(SAFEPATH_ARM_CPU_FLAGS "-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-
 set(SAFEPATH_TARGET_NAME cortex-m4f)
 set(SAFEPATH_QEMU_MACHINE mps2-an386)
 set(SAFEPATH_BOARD mps2)
+# Budgets of the size report (toolchain/size_report.cmake): the part's
+# clock and the worst navigator tick allowed, in instructions.
+set(SAFEPATH_CLOCK_MHZ 168)
+set(SAFEPATH_ENFORCE_FLASH ON)  # the 64 KiB flash budget is the M4F part's
+set(SAFEPATH_TICK_BUDGET 2000000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

@@ -10,11 +10,28 @@
 namespace {
 
 safepath::firmware::UartStub g_uart;
+
+// The map size, for the size report's bytes per cell.
+void write_map_cells() {
+  char text[32] = "firmware_map_cells: ";
+  std::size_t n = 20;
+  char digits[12];
+  std::size_t count = 0;
+  for (unsigned long v = static_cast<unsigned long>(safepath::firmware::kMapCells) * safepath::firmware::kMapCells;
+       v != 0 && count < sizeof digits; v /= 10) {
+    digits[count++] = static_cast<char>('0' + v % 10);
+  }
+  while (count > 0 && n + 2 < sizeof text) text[n++] = digits[--count];
+  text[n++] = '\n';
+  text[n] = '\0';
+  safepath::board::semihost_write(text);
+}
 safepath::firmware::FirmwareLoop g_firmware(g_uart);
 
 }  // namespace
 
 extern "C" int app_main() {
+  write_map_cells();
   const safepath::NavigatorConfig config{};
   if (g_firmware.configure(config) != safepath::ParamCheck::ok) {
     safepath::board::semihost_write("safepath-firmware: invalid configuration\n");
