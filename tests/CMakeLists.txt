@@ -87,3 +87,8 @@ add_custom_target(record-target-data
 add_test(NAME target_data_current
   COMMAND ${CMAKE_COMMAND} -DRECORDER=$<TARGET_FILE:safepath_record_target_data> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/target_data
           -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/data -P ${CMAKE_CURRENT_SOURCE_DIR}/target/check_target_data.cmake)
+
+# The freestanding rule, checked on the host before a target build meets it.
+add_test(NAME core_includes_freestanding
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER} -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/core/check_freestanding_includes.cmake)

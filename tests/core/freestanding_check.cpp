@@ -62,3 +62,17 @@ int safepath_freestanding_navigator_check() {
   in.link_up = true;
   return static_cast<int>(g_navigator.tick(in).state);
 }
+
+#include "core/grid_explorer.h"
+#include "toolchain/firmware/firmware_config.h"
+
+namespace {
+// The firmware's own configuration (compact, fixed-point planner).
+safepath::Planner<24, 24, 64, 15, safepath::PlannerMemory::compact> g_compact_planner;
+safepath::GridExplorer<24, 24> g_explorer;
+}  // namespace
+
+int safepath_freestanding_compact_check() {
+  const auto status = g_compact_planner.plan({1, 1}, {20, 20}, safepath::SweepBudget{});
+  return static_cast<int>(status) + static_cast<int>(sizeof(safepath::firmware::FirmwarePlanner) > 0);
+}
