@@ -22,25 +22,44 @@ class ConstrainedDistance {
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
 
+  // "Search the whole map" for compute()'s classes_beyond_start.
+  static constexpr std::uint32_t kWholeMap = 0xFFFFFFFFu;
+
   // flags: padded cell flags; cells with any cell_flag::kBlocked bit are
   // walls. Sets cell_flag::kReached on exactly the cells the search reaches
   // (the bit is cleared everywhere else in the searched area). Only the
   // top-left `columns` x `rows` of the padded grid are searched (a smaller
-  // map is walled in at its own edge). Returns the number of reachable
-  // cells (0 if the target itself is blocked).
+  // map is walled in at its own edge). Returns the number of cells reached
+  // (0 if the target itself is blocked).
+  //
+  // With classes_beyond_start = K < kWholeMap the search stops once it holds
+  // every cell of class <= class(start) + K: the sweeps then update only
+  // those (planner.h, "bounded sweeps"). When start is unreachable the
+  // search runs to the end and start stays unreached.
   std::size_t compute(std::uint8_t* flags, Index target, std::size_t columns = Shape::kStride,
-                      std::size_t rows = H + 2) {
+                      std::size_t rows = H + 2, Index start = Shape::kNoIndex,
+                      std::uint32_t classes_beyond_start = kWholeMap) {
     constexpr std::uint8_t kNotReached = static_cast<std::uint8_t>(~cell_flag::kReached);
     for (std::size_t y = 0; y < rows; ++y) {
       std::uint8_t* __restrict row = flags + y * static_cast<std::size_t>(Shape::kStride);
       for (std::size_t x = 0; x < columns; ++x) row[x] = static_cast<std::uint8_t>(row[x] & kNotReached);
     }
     order_count_ = 0;
+    bounded_ = false;
     if (flags[target] & cell_flag::kBlocked) return 0;
     flags[target] = static_cast<std::uint8_t>(flags[target] | cell_flag::kReached);
     order_[order_count_++] = target;
     constexpr std::uint8_t kClosed = cell_flag::kBlocked | cell_flag::kReached;
     constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    const bool bounded = classes_beyond_start != kWholeMap && start != Shape::kNoIndex;
+    // The class being expanded, and once start is found the last class to
+    // keep: class(start) + classes_beyond_start.
+    std::uint32_t head_class = 0;
+    std::uint32_t last_class = bounded && start == target ? classes_beyond_start : kWholeMap;
+    if (last_class == 0) {
+      bounded_ = true;
+      return order_count_;
+    }
     // Every free cell enters the queue at most once: the loop is bounded by W*H.
     std::size_t class_end = 1;  // the queue holds all of the next class once head reaches this
     std::size_t count = 1;      // a local: stores to flags may alias members
@@ -48,6 +67,17 @@ class ConstrainedDistance {
       if (head == class_end) {
         interleave(head, count);
         class_end = count;
+        ++head_class;  // the queue now holds all of class head_class
+        if (bounded && last_class == kWholeMap && (flags[start] & cell_flag::kReached)) {
+          // First seen now, so start is in this class.
+          const std::uint32_t room = kWholeMap - 1 - head_class;
+          last_class = head_class + (classes_beyond_start < room ? classes_beyond_start : room);
+        }
+        // This class stays queued (swept); the next one is not searched.
+        if (last_class != kWholeMap && head_class >= last_class) {
+          bounded_ = true;
+          break;
+        }
       }
       const std::size_t cell = order_[head];
       // The four orthogonal neighbours, unrolled: constant offsets keep the
@@ -66,7 +96,12 @@ class ConstrainedDistance {
     return order_count_;
   }
 
+  // Cells in the sweep order: every reachable cell, or with a bounded
+  // search those up to the bound.
   std::size_t reachable_count() const { return order_count_; }
+  // The last search stopped at its class bound (cells beyond it are
+  // unmarked but may be reachable).
+  bool bounded() const { return bounded_; }
   const Index* order() const { return order_; }
 
  private:
@@ -90,6 +125,7 @@ class ConstrainedDistance {
   Index scratch_[kScratch] = {};
   Index order_[Shape::kCells] = {};
   std::size_t order_count_ = 0;
+  bool bounded_ = false;
 };
 
 }  // namespace safepath

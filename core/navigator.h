@@ -51,7 +51,17 @@ struct NavigatorConfig {
   HimmConfig himm{};
   FollowerConfig follower{};
   HnnParams hnn{};                  // robot_radius_cells is set from robot_radius_mm
-  SweepBudget budget{};             // 2 sweeps per decision
+  // 2 sweeps per decision over the cells up to 4 BFS classes beyond the
+  // robot's (planner.h, "Bounded sweeps": the full CDTGSIM's path whenever
+  // that path does not leave the robot's classes; cheaper as the robot
+  // nears the goal).
+  SweepBudget budget = bounded_budget();
+
+  static SweepBudget bounded_budget() {
+    SweepBudget b;
+    b.classes_beyond_start = 4;
+    return b;
+  }
 };
 
 struct NavigatorInput {
@@ -87,6 +97,11 @@ class Navigator {
     config_ = config;
     config_.hnn.robot_radius_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
     himm_ = HimmGrid<W, H>(config.himm);
+    for (int part = 0; part < 2; ++part) {
+      const double flank = config_.beam_flank_rad * (part + 1) / 2.0;
+      flank_cos_[part] = std::cos(flank);
+      flank_sin_[part] = std::sin(flank);
+    }
     const ParamCheck check = planner_.set_params(config_.hnn);
     reset_map();
     return check;
@@ -156,8 +171,12 @@ class Navigator {
       ++changed;
     };
     const double res = config_.resolution_m;
-    const double fx = std::cos(pose_.heading_rad), fy = std::sin(pose_.heading_rad);  // forward
-    const double lx = fy, ly = -fx;                                                    // left (y-down frame)
+    // Directions by rotation, not trigonometry per ray: one cos/sin pair a
+    // tick (the heading); the mounts' and the flanks' turns are cached.
+    cache_mount_turns(in);
+    const RayDirection forward = RayDirection::of(pose_.heading_rad);
+    const double fx = forward.dx, fy = forward.dy;  // forward
+    const double lx = fy, ly = -fx;                 // left (y-down frame)
     const std::size_t n = in.reading_count < kMaxReadingsPerTick ? in.reading_count : kMaxReadingsPerTick;
     for (std::size_t k = 0; k < n; ++k) {
       const SonarReading& r = in.readings[k];
@@ -166,7 +185,8 @@ class Navigator {
       last_range_mm_[r.disc] = r.range_mm;
       const double sx = pose_.x_m + (m.x_mm * fx + m.y_mm * lx) * 1e-3;
       const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
-      const double axis = pose_.heading_rad - m.heading_deg * kPiValue / 180.0;
+      // The axis: the heading turned by minus the mount's angle.
+      const RayDirection axis = forward.turned(mount_cos_[r.disc], -mount_sin_[r.disc]);
       const double range_cells = r.range_mm * 1e-3 / res;
       const double limit_cells = config_.sonar_limit_mm * 1e-3 / res;
       himm_.update(sx / res, sy / res, axis, range_cells, limit_cells, on_change);
@@ -175,16 +195,28 @@ class Navigator {
       // get no increment). This wipes the phantom cells that wide-beam
       // echoes leave on the axis of sonars that see a wall obliquely.
       const double flank_length = range_cells < limit_cells ? range_cells - 1.0 : limit_cells;
-      for (int part = 1; part <= 2; ++part) {
-        const double flank = config_.beam_flank_rad * part / 2.0;
-        himm_.clear_ray(sx / res, sy / res, axis - flank, flank_length, on_change);
-        himm_.clear_ray(sx / res, sy / res, axis + flank, flank_length, on_change);
+      for (int part = 0; part < 2; ++part) {
+        himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], -flank_sin_[part]), flank_length, on_change);
+        himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], flank_sin_[part]), flank_length, on_change);
       }
     }
     himm_.clear_disc(pose_.x_m / res, pose_.y_m / res, config_.robot_radius_mm * 1e-3 / res, on_change);
     mounts_ = in.mounts;
     mount_count_ = in.mount_count;
     return changed;
+  }
+
+  // cos/sin of each disc's mount angle, recomputed when the mount table
+  // changes (normally once).
+  void cache_mount_turns(const NavigatorInput& in) {
+    if (in.mounts == cached_mounts_ && in.mount_count == cached_mount_count_) return;
+    for (std::size_t d = 0; d < in.mount_count && d < kMaxDiscs; ++d) {
+      const double turn = in.mounts[d].heading_deg * kPiValue / 180.0;
+      mount_cos_[d] = std::cos(turn);
+      mount_sin_[d] = std::sin(turn);
+    }
+    cached_mounts_ = in.mounts;
+    cached_mount_count_ = in.mount_count;
   }
 
   void act(NavigatorOutput& out) {
@@ -254,6 +286,12 @@ class Navigator {
   NavigatorState state_ = NavigatorState::idle;
   std::uint32_t failed_ticks_ = 0;
   double last_range_mm_[kMaxDiscs] = {};
+  double mount_cos_[kMaxDiscs] = {};
+  double mount_sin_[kMaxDiscs] = {};
+  const SonarMount* cached_mounts_ = nullptr;
+  std::size_t cached_mount_count_ = 0;
+  double flank_cos_[2] = {1.0, 1.0};  // the beam's half and full flank angle
+  double flank_sin_[2] = {0.0, 0.0};
   const SonarMount* mounts_ = nullptr;
   std::size_t mount_count_ = 0;
 };

@@ -23,6 +23,18 @@ struct HimmConfig {
   std::uint8_t max_certainty = 15;
 };
 
+// A unit ray direction in the grid frame. Built once per reading (one
+// cos/sin pair), so the ray walk itself needs no trigonometry.
+struct RayDirection {
+  double dx = 1.0;
+  double dy = 0.0;
+  static RayDirection of(double angle_rad) { return RayDirection{std::cos(angle_rad), std::sin(angle_rad)}; }
+  // This direction turned by the angle whose cosine and sine are given.
+  RayDirection turned(double cos_turn, double sin_turn) const {
+    return RayDirection{dx * cos_turn - dy * sin_turn, dx * sin_turn + dy * cos_turn};
+  }
+};
+
 template <int W, int H>
 class HimmGrid {
  public:
@@ -42,15 +54,17 @@ class HimmGrid {
   // for every cell whose obstacle state flipped. Work is bounded by the limit.
   template <typename OnChange>
   void update(double sx, double sy, double axis_rad, double range_cells, double limit_cells, OnChange&& on_change) {
+    update(sx, sy, RayDirection::of(axis_rad), range_cells, limit_cells, on_change);
+  }
+  template <typename OnChange>
+  void update(double sx, double sy, RayDirection axis, double range_cells, double limit_cells, OnChange&& on_change) {
     const bool echo = range_cells < limit_cells;
-    if (!clear_ray(sx, sy, axis_rad, echo ? range_cells : limit_cells, on_change)) return;
-    const double dx = std::cos(axis_rad);
-    const double dy = std::sin(axis_rad);
+    if (!clear_ray(sx, sy, axis, echo ? range_cells : limit_cells, on_change)) return;
     if (!echo) return;
     // The echo comes from the obstacle's surface; the occupied cell lies
     // just beyond it (half a cell), not in the free cell before it.
-    const int hx = static_cast<int>(std::floor(sx + dx * (range_cells + 0.5)));
-    const int hy = static_cast<int>(std::floor(sy + dy * (range_cells + 0.5)));
+    const int hx = static_cast<int>(std::floor(sx + axis.dx * (range_cells + 0.5)));
+    const int hy = static_cast<int>(std::floor(sy + axis.dy * (range_cells + 0.5)));
     if (inside(hx, hy)) raise(hx, hy, on_change);
   }
 
@@ -58,13 +72,24 @@ class HimmGrid {
   // false when the ray left the grid.
   template <typename OnChange>
   bool clear_ray(double sx, double sy, double axis_rad, double length_cells, OnChange&& on_change) {
-    const double dx = std::cos(axis_rad);
-    const double dy = std::sin(axis_rad);
+    return clear_ray(sx, sy, RayDirection::of(axis_rad), length_cells, on_change);
+  }
+  // The walk samples the ray every half cell in 32.32 fixed point: integer
+  // adds and shifts per step (a Cortex-M4F has no double-precision unit, so
+  // a double per step would cost a library call), and the same cells on
+  // every target.
+  template <typename OnChange>
+  bool clear_ray(double sx, double sy, RayDirection axis, double length_cells, OnChange&& on_change) {
+    if (!(length_cells > 0.0)) return true;
+    const double max_length = static_cast<double>(kMaxTouched);
+    const double bounded_length = length_cells < max_length ? length_cells : max_length;
+    const int steps = static_cast<int>(std::ceil(bounded_length * 2.0));
+    std::int64_t fx = to_fixed(sx), fy = to_fixed(sy);
+    const std::int64_t step_x = to_fixed(axis.dx * 0.5), step_y = to_fixed(axis.dy * 0.5);
     int last_x = -1, last_y = -1;
-    const int steps = static_cast<int>(std::ceil(length_cells * 2.0));
-    for (int s = 0; s < steps && s < static_cast<int>(2 * kMaxTouched); ++s) {
-      const int x = static_cast<int>(std::floor(sx + dx * s * 0.5));
-      const int y = static_cast<int>(std::floor(sy + dy * s * 0.5));
+    for (int s = 0; s < steps; ++s, fx += step_x, fy += step_y) {
+      const int x = floor_of_fixed(fx);
+      const int y = floor_of_fixed(fy);
       if (x == last_x && y == last_y) continue;
       last_x = x;
       last_y = y;
@@ -94,6 +119,26 @@ class HimmGrid {
 
  private:
   static std::size_t index(int x, int y) { return static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x); }
+
+  // 32.32 fixed point, floored: exact for any coordinate a grid of this
+  // size can hold (|v| < 2^31 cells); far outside values saturate, which
+  // only makes the ray leave the grid sooner.
+  static std::int64_t to_fixed(double v) {
+    constexpr double kScale = 4294967296.0;  // 2^32
+    constexpr double kLimit = 9.0e18;        // below 2^63
+    const double scaled = std::floor(v * kScale);
+    if (!(scaled > -kLimit)) return static_cast<std::int64_t>(-kLimit);
+    if (scaled > kLimit) return static_cast<std::int64_t>(kLimit);
+    return static_cast<std::int64_t>(scaled);
+  }
+  // floor(f / 2^32) as an int, clamped outside the grid's range (GCC and
+  // Clang shift signed values arithmetically, which floors).
+  static int floor_of_fixed(std::int64_t f) {
+    const std::int64_t whole = f >> 32;
+    if (whole < -1) return -1;
+    if (whole > W + H) return W + H;
+    return static_cast<int>(whole);
+  }
 
   template <typename OnChange>
   void set(int x, int y, int value, OnChange& on_change) {

@@ -11,6 +11,18 @@
 // raising it. After any new obstacle, a new goal or new parameters the field
 // restarts from 0, because a warm start from a super-solution can create local
 // maxima (DESIGN.md, "No local maxima, and when that holds").
+//
+// Bounded sweeps (SweepBudget::classes_beyond_start = K): the BFS stops once
+// it holds every cell of class <= class(start) + K, and the sweeps update
+// only those. Cells beyond keep their values (0 after a restart), so the
+// field stays a sub-solution and every swept cell still has a neighbour
+// with a larger contribution: the ascent from start, which only climbs,
+// meets no local maximum either. After a restart, s sweeps give the cells
+// of class <= class(start) + K - 2(s - 1) exactly the values the full
+// sweeps give (a cell reads neighbours at most 2 classes further, and each
+// sweep carries the boundary's difference at most 2 classes inwards), so
+// with K >= 2s a path that stays within class(start) is the full
+// CDTGSIM's path. The cost per decision falls with the robot's class.
 #pragma once
 
 #include <cmath>
@@ -30,10 +42,15 @@
 namespace safepath {
 
 struct SweepBudget {
+  static constexpr std::uint32_t kWholeMap = 0xFFFFFFFFu;
   std::uint32_t sweeps = 2;          // sweeps per decision (the paper's setting)
   bool until_converged = false;      // instead: sweep until the field settles
   float tolerance = 1e-6f;           // converged when no x rose by more than this (relative)
   std::uint32_t max_sweeps = 100000; // bound for until_converged
+  // Bounded sweeps: update only the cells whose BFS class is at most the
+  // start's plus this many (kWholeMap: every reachable cell, the paper's
+  // CDTGSIM). See Planner, "Bounded sweeps".
+  std::uint32_t classes_beyond_start = kWholeMap;
 };
 
 struct SweepReport {
@@ -155,7 +172,8 @@ class Planner {
   // ---- the decision pipeline ---------------------------------------------
   PlanStatus plan(Cell start, Cell goal, const SweepBudget& budget) {
     last_report_ = SweepReport{};
-    const PlanStatus ready = prepare(start, goal);
+    const PlanStatus ready = prepare(start, goal, budget.until_converged ? SweepBudget::kWholeMap
+                                                                         : budget.classes_beyond_start);
     if (ready != PlanStatus::ok) return ready;
     run_sweeps(budget);
     return extract_path(start);
@@ -163,14 +181,14 @@ class Planner {
 
   // Steps 1 of the paper with the checks: map update (EDT, C-space), CDT
   // from the goal, cold start when needed. ok when the sweeps may run.
-  PlanStatus prepare(Cell start, Cell goal) {
+  PlanStatus prepare(Cell start, Cell goal, std::uint32_t classes_beyond_start = SweepBudget::kWholeMap) {
     path_.clear();
     if (!params_valid_) return PlanStatus::bad_params;
     if (!contains(start) || !contains(goal)) return PlanStatus::out_of_bounds;
     update_map();
     if (blocked(start)) return PlanStatus::start_blocked;
     if (blocked(goal)) return PlanStatus::goal_blocked;
-    update_order(goal);
+    update_order(goal, start, classes_beyond_start);
     if (!reachable(start)) return PlanStatus::no_path;
     return PlanStatus::ok;
   }
@@ -216,13 +234,20 @@ class Planner {
     order_stale_ = true;
   }
 
-  // CDT from the goal (paper step 1) when the map or the goal changed.
-  void update_order(Cell goal) {
+  // CDT from the goal (paper step 1) when the map, the goal or the bound
+  // changed, or when start lies beyond a bounded search. A new bound alone
+  // keeps the field (the map is the same, so it is still a sub-solution).
+  void update_order(Cell goal) { update_order(goal, goal, SweepBudget::kWholeMap); }
+  void update_order(Cell goal, Cell start, std::uint32_t classes_beyond_start) {
     const Index goal_index = Shape::index(goal);
+    const Index start_index = Shape::index(start);
     if (goal_index != goal_index_) field_stale_ = true;
-    if (order_stale_ || goal_index != goal_index_) {
-      cdt_.compute(flags_, goal_index, static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()));
+    const bool start_beyond = cdt_.bounded() && !(flags_[start_index] & cell_flag::kReached);
+    if (order_stale_ || goal_index != goal_index_ || classes_beyond_start != order_bound_ || start_beyond) {
+      cdt_.compute(flags_, goal_index, static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()),
+                   start_index, classes_beyond_start);
       goal_index_ = goal_index;
+      order_bound_ = classes_beyond_start;
       order_stale_ = false;
     }
     if (field_stale_) {
@@ -428,6 +453,7 @@ class Planner {
   std::int32_t dirty_x0_ = kNoDirtyLow, dirty_y0_ = kNoDirtyLow;
   std::int32_t dirty_x1_ = kNoDirtyHigh, dirty_y1_ = kNoDirtyHigh;
   bool order_stale_ = true;
+  std::uint32_t order_bound_ = SweepBudget::kWholeMap;  // classes_beyond_start of the current order
   bool field_stale_ = true;
   bool ascent_failed_ = false;
 };

@@ -45,3 +45,42 @@ TEST_CASE("CDT order lists exactly the reachable cells by non-decreasing 4-conne
     }
   }
 }
+
+TEST_CASE("A bounded CDT holds exactly the cells up to the start's class plus the bound, in the full order",
+          "[core][cdt]") {
+  auto whole = std::make_unique<Planner<48, 48>>();
+  auto bounded = std::make_unique<Planner<48, 48>>();
+  std::size_t stopped = 0;
+  for (std::uint32_t seed = 1; seed <= 80; ++seed) {
+    const auto map = seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
+    const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 48), static_cast<int>(seed * 5 % 48));
+    const Cell start = seed % 7 == 0 ? goal : posix::nearest_free(map, static_cast<int>(seed * 11 % 48), static_cast<int>(seed * 3 % 48));
+    const std::uint32_t beyond = seed % 5;
+    posix::load_obstacles(*whole, map);
+    posix::load_obstacles(*bounded, map);
+    whole->update_map();
+    bounded->update_map();
+    whole->update_order(goal);
+    bounded->update_order(goal, start, beyond);
+    const auto dist = test::bfs4(map, goal.x, goal.y);
+    const int start_class = dist[static_cast<std::size_t>(start.y) * 48 + static_cast<std::size_t>(start.x)];
+    INFO("seed " << seed << " start class " << start_class << " beyond " << beyond);
+    std::size_t expected = 0;
+    for (int y = 0; y < 48; ++y) {
+      for (int x = 0; x < 48; ++x) {
+        const int d = dist[static_cast<std::size_t>(y) * 48 + x];
+        // Unreachable start: the search runs to the end.
+        const bool held = d >= 0 && (start_class < 0 || d <= start_class + static_cast<int>(beyond));
+        INFO("cell " << x << "," << y << " class " << d);
+        REQUIRE(bounded->reachable(Cell{x, y}) == held);
+        expected += held ? 1 : 0;
+      }
+    }
+    REQUIRE(bounded->reachable_count() == expected);
+    // Same prefix of the same order: the sweeps visit the held cells as the
+    // full CDTGSIM does.
+    for (std::size_t q = 0; q < bounded->reachable_count(); ++q) REQUIRE(bounded->sweep_order_cell(q) == whole->sweep_order_cell(q));
+    stopped += bounded->reachable_count() < whole->reachable_count() ? 1 : 0;
+  }
+  CHECK(stopped > 40);
+}

@@ -27,7 +27,11 @@ TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds 
   auto planner = std::make_unique<TestType>();
   std::size_t cycles = 0;
   std::size_t warm_cycles = 0;
-  for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+  // Every sequence twice: the paper's sweeps over every reachable cell, and
+  // bounded sweeps (a few classes beyond the start's).
+  for (std::uint32_t run = 0; run < 600; ++run) {
+    const std::uint32_t seed = 1 + run % 300;
+    const bool bounded = run >= 300;
     std::mt19937 rng(seed);
     const auto world = seed % 3 == 0 ? posix::maze_map(kSize, kSize, 2, seed)
                                      : posix::random_rectangles_map(kSize, kSize, 12, 9, seed);
@@ -44,6 +48,7 @@ TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds 
     std::shuffle(hidden.begin(), hidden.end(), rng);
     SweepBudget budget;
     budget.sweeps = 1 + seed % 2;
+    if (bounded) budget.classes_beyond_start = seed % 6;
     for (int cycle = 0; cycle < 12; ++cycle) {
       // Reveal a batch of obstacles; sometimes remove some (sensor noise),
       // sometimes change nothing (warm start).
@@ -70,7 +75,7 @@ TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds 
       }
       const PlanStatus status = planner->plan(start, goal, budget);
       const bool reachable = std::isfinite(test::dijkstra_octile(known, start.x, start.y, goal.x, goal.y));
-      INFO("seed " << seed << " cycle " << cycle << " status " << to_string(status));
+      INFO("seed " << seed << " bounded " << bounded << " cycle " << cycle << " status " << to_string(status));
       if (known.is_blocked(start.x, start.y)) {
         REQUIRE(status == PlanStatus::start_blocked);
       } else if (known.is_blocked(goal.x, goal.y)) {
@@ -86,8 +91,8 @@ TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds 
       ++cycles;
     }
   }
-  CHECK(cycles == 3600);
-  CHECK(warm_cycles > 500);
+  CHECK(cycles == 7200);
+  CHECK(warm_cycles > 1000);
 }
 
 TEST_CASE("Warm start keeps improving the field when the map is unchanged", "[core][online]") {

@@ -200,3 +200,97 @@ TEST_CASE("Bad inputs are refused with the right status", "[core][planner]") {
   CHECK(planner.path().size() == 1);
   CHECK(planner.path_length() == 0.0);
 }
+
+TEMPLATE_TEST_CASE("Bounded sweeps: no local maxima, path iff reachable, and the full sweeps' values up to the bound",
+                   "[core][planner][property]", TestPlanner, CompactPlanner) {
+  auto full = std::make_unique<TestType>();
+  auto bounded = std::make_unique<TestType>();
+  std::size_t compared = 0, narrower = 0, same_paths = 0, class_monotone = 0;
+  for (std::uint32_t seed = 1; seed <= 160; ++seed) {
+    const auto map = generated_map(seed);
+    posix::load_obstacles(*full, map);
+    posix::load_obstacles(*bounded, map);
+    for (const auto& [start, goal] : queries(map, seed)) {
+      const std::vector<int> cls = test::bfs4(map, goal.x, goal.y);
+      const std::uint32_t sweeps = 1 + seed % 2;
+      const std::uint32_t beyond = std::vector<std::uint32_t>{0, 2, 4, 9}[seed % 4];
+      SweepBudget whole;
+      whole.sweeps = sweeps;
+      SweepBudget part = whole;
+      part.classes_beyond_start = beyond;
+      full->force_full_replan();
+      bounded->force_full_replan();
+      const PlanStatus status = full->plan(start, goal, whole);
+      INFO("seed " << seed << " sweeps " << sweeps << " beyond " << beyond);
+      REQUIRE(bounded->plan(start, goal, part) == status);
+      if (status != PlanStatus::ok) continue;
+      ++compared;
+      REQUIRE(bounded->count_cells_without_ascent() == 0);
+      REQUIRE_FALSE(bounded->ascent_failed());
+      REQUIRE(test::path_problem(*bounded, map, start, goal).empty());
+      const int start_class = cls[static_cast<std::size_t>(start.y * map.width + start.x)];
+      narrower += bounded->reachable_count() < full->reachable_count() ? 1 : 0;
+      // Every cell the bounded search holds is within the bound, and the
+      // cells deep enough inside it carry exactly the full sweeps' values.
+      const int exact_up_to = start_class + static_cast<int>(beyond) - 2 * (static_cast<int>(sweeps) - 1);
+      for (int y = 0; y < map.height; ++y) {
+        for (int x = 0; x < map.width; ++x) {
+          const int c = cls[static_cast<std::size_t>(y * map.width + x)];
+          if (bounded->reachable(Cell{x, y})) REQUIRE(c <= start_class + static_cast<int>(beyond));
+          if (c < 0 || c > exact_up_to) continue;
+          const ExtFloat a = full->potential(Cell{x, y});
+          const ExtFloat b = bounded->potential(Cell{x, y});
+          INFO("cell " << x << "," << y << " class " << c);
+          REQUIRE(a.mantissa == b.mantissa);
+          REQUIRE(a.exponent == b.exponent);
+        }
+      }
+      // With K >= 2s a path that never leaves the start's class range is the full one.
+      bool monotone = true;
+      for (std::size_t i = 0; i < full->path().size(); ++i) {
+        const Cell p = full->path_cell(i);
+        monotone = monotone && cls[static_cast<std::size_t>(p.y * map.width + p.x)] <= start_class;
+      }
+      if (monotone && beyond >= 2 * sweeps) {
+        ++class_monotone;
+        REQUIRE(bounded->path().size() == full->path().size());
+        bool same = true;
+        for (std::size_t i = 0; i < full->path().size(); ++i) same = same && full->path()[i] == bounded->path()[i];
+        REQUIRE(same);
+        ++same_paths;
+      }
+    }
+  }
+  INFO("compared " << compared << " narrower " << narrower << " class-monotone " << class_monotone);
+  CHECK(compared > 250);
+  CHECK(narrower > compared / 2);
+  CHECK(same_paths > 40);
+}
+
+TEMPLATE_TEST_CASE("Bounded sweeps follow a moving start and keep the field when only the bound changes",
+                   "[core][planner]", TestPlanner, CompactPlanner) {
+  auto planner = std::make_unique<TestType>();
+  const auto map = posix::random_blocks_map(50, 40, 0.15, 7);
+  posix::load_obstacles(*planner, map);
+  const Cell goal = posix::nearest_free(map, 45, 35);
+  SweepBudget budget;
+  budget.classes_beyond_start = 4;
+  // Walk the start along the planned path, then jump it back to the far
+  // corner (beyond the bounded search): every decision must find the goal.
+  Cell start = posix::nearest_free(map, 2, 2);
+  REQUIRE(planner->plan(start, goal, budget) == PlanStatus::ok);
+  const std::size_t first_count = planner->reachable_count();
+  for (int step = 0; step < 20; ++step) {
+    REQUIRE(planner->path().size() > 1);
+    start = planner->path_cell(1);
+    REQUIRE(planner->plan(start, goal, budget) == PlanStatus::ok);
+    REQUIRE(planner->count_cells_without_ascent() == 0);
+  }
+  const std::uint32_t sweeps_before = planner->field_sweeps();
+  const Cell far = posix::nearest_free(map, 1, 38);
+  REQUIRE(planner->plan(far, goal, budget) == PlanStatus::ok);
+  CHECK(planner->field_sweeps() == sweeps_before + 2);  // same map: the field was kept
+  REQUIRE(planner->count_cells_without_ascent() == 0);
+  REQUIRE(test::path_problem(*planner, map, far, goal).empty());
+  CHECK(planner->reachable_count() > first_count / 2);  // searched again, to the far start's bound
+}

@@ -34,7 +34,12 @@ GridMap world_for(std::uint32_t seed) {
 
 TEST_CASE("Exploration: no local maximum in any decision, goal reached iff reachable, no collisions",
           "[posix][explore][property]") {
-  HnnAgent<kSize, kSize> agent(HnnParams{}, SweepBudget{});
+  // Each world twice: the paper's sweeps, and bounded sweeps (the robot
+  // moves, so the bounded search follows it).
+  const bool bounded = GENERATE(false, true);
+  SweepBudget budget;
+  if (bounded) budget.classes_beyond_start = 4;
+  HnnAgent<kSize, kSize> agent(HnnParams{}, budget);
   std::size_t decisions = 0;
   int reached = 0;
   int unreachable = 0;
@@ -56,7 +61,7 @@ TEST_CASE("Exploration: no local maximum in any decision, goal reached iff reach
         if (agent.explorer().planner().ascent_failed()) ++bad;
       });
       const bool reachable = std::isfinite(test::dijkstra_octile(world, start.x, start.y, goal.x, goal.y));
-      INFO("seed " << seed << " pair " << pair << " status " << report.status);
+      INFO("bounded " << bounded << " seed " << seed << " pair " << pair << " status " << report.status);
       REQUIRE(bad == 0);
       REQUIRE(report.collisions == 0);
       REQUIRE(report.illegal_moves == 0);

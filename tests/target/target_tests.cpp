@@ -189,7 +189,7 @@ void check_firmware_ticks() {
   g_firmware.start(0, firmware::firmware_origin(config));
   g_firmware.set_goal(golden::kRunGoal);
   std::uint64_t total = 0, worst = 0;
-  std::size_t worst_tick = 0;
+  std::size_t worst_tick = 0, worst_swept = 0, worst_map_cells = 0, worst_changed = 0;
   for (std::size_t k = 0; k < kTickCount; ++k) {
     const target::RecordedTick& t = golden::kTicks[k];
     if (!g_port.feed(golden::kRobotBytes + t.robot_offset, t.robot_count)) fail("tick", "replay queue full", k);
@@ -202,6 +202,9 @@ void check_firmware_ticks() {
     if (instructions > worst) {
       worst = instructions;
       worst_tick = k;
+      worst_swept = g_firmware.navigator().planner().reachable_count();
+      worst_map_cells = g_firmware.navigator().planner().last_map_update_cells();
+      worst_changed = r.output.cells_changed;
     }
     if (r.output.translation_mm_s != t.translation_mm_s || r.output.rotation_deg_s != t.rotation_deg_s) {
       fail("tick", "wheel command", k);
@@ -233,6 +236,13 @@ void check_firmware_ticks() {
   print_number(g_tick_instructions[kTickCount / 2]);
   print(", worst at tick ");
   print_number(worst_tick);
+  print(" (");
+  print_number(worst_changed);
+  print(" map cells changed, ");
+  print_number(worst_map_cells);
+  print(" cells of map update, ");
+  print_number(worst_swept);
+  print(" cells swept)");
   print("\ntick_instructions_max: ");
   print_number(worst);
   print("\n");
