@@ -65,6 +65,8 @@ safepath_cli_case(explore_goal_blocked 1 stdout "\"status\":\"goal_blocked\"" ex
 safepath_cli_case(explore_bad_sense 2 stderr "--sense needs 'los' or 'disc'" explore --map ${OFFICE} --start 5,5 --goal 94,94 --sense radar)
 safepath_cli_case(explore_paper_params 2 stderr "strictly greater than 2*m*d" explore --map ${OFFICE} --start 5,5 --goal 94,94 --A 8)
 safepath_cli_case(explore_help 0 stdout "usage: safepath explore" explore --help)
+safepath_cli_case(explore_bounded 0 stdout "\"status\":\"reached\"" explore --map ${OFFICE} --start 5,5 --goal 94,94 --sweep-bound 4 --json)
+safepath_cli_case(explore_bad_bound 2 stderr "--sweep-bound needs an integer" explore --map ${OFFICE} --start 5,5 --goal 94,94 --sweep-bound -1)
 add_test(NAME cli.explore_outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_explore_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})
 safepath_cli_case(demo_default 0 stdout "collisions: 0" demo --svg ${CMAKE_CURRENT_BINARY_DIR}/demo.svg --csv ${CMAKE_CURRENT_BINARY_DIR}/demo.csv)
 safepath_cli_case(demo_json 0 stdout "\"legs\":[{\"reached\":true" demo --json --svg ${CMAKE_CURRENT_BINARY_DIR}/demo2.svg --csv ${CMAKE_CURRENT_BINARY_DIR}/demo2.csv)

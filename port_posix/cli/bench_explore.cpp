@@ -51,10 +51,13 @@ RunSummary summarise(const ExploreReport& r) {
 }
 
 template <int W, int H>
-RunSummary run_hnn(const World& w, const std::vector<double>& clearance, double ks, const ExploreSettings& settings) {
+RunSummary run_hnn(const World& w, const std::vector<double>& clearance, double ks, const ExploreSettings& settings,
+                   std::uint32_t classes_beyond_start = SweepBudget::kWholeMap) {
   HnnParams params;
   params.ks = ks;
-  HnnAgent<W, H> agent(params, SweepBudget{});
+  SweepBudget budget;
+  budget.classes_beyond_start = classes_beyond_start;
+  HnnAgent<W, H> agent(params, budget);
   return summarise(explore(w.map, clearance, w.start, w.goal, agent, settings, [](const DecisionView&) {}));
 }
 
@@ -74,6 +77,9 @@ void put(JsonWriter& j, const char* name, const RunSummary& s) {
   j.key("collisions").value(s.collisions);
   j.end_object();
 }
+
+// Bounded sweeps as the navigator runs them (NavigatorConfig).
+constexpr std::uint32_t kBenchSweepBound = 4;
 
 World make_world(const std::string& name, GridMap map) {
   const int w = map.width;
@@ -101,16 +107,18 @@ int run_bench_explore(bool json, bool include_large) {
   int exit_code = kExitOk;
   for (const World& w : worlds) {
     const std::vector<double> clearance = world_clearance(w.map);
-    RunSummary hnn, shortest;
+    RunSummary hnn, shortest, bounded;
     if (w.map.width <= 128 && w.map.height <= 128) {
       hnn = run_hnn<128, 128>(w, clearance, 5.0, settings);
       shortest = run_hnn<128, 128>(w, clearance, 0.0, settings);
+      bounded = run_hnn<128, 128>(w, clearance, 5.0, settings, kBenchSweepBound);
     } else {
       hnn = run_hnn<512, 512>(w, clearance, 5.0, settings);
       shortest = run_hnn<512, 512>(w, clearance, 0.0, settings);
+      bounded = run_hnn<512, 512>(w, clearance, 5.0, settings, kBenchSweepBound);
     }
     const RunSummary dstar = run_dstar(w, clearance, settings);
-    for (const RunSummary* s : std::vector<const RunSummary*>{&hnn, &shortest, &dstar}) {
+    for (const RunSummary* s : std::vector<const RunSummary*>{&hnn, &shortest, &bounded, &dstar}) {
       if (s->status != "reached" || s->collisions) exit_code = kExitNoPath;
     }
     if (json) {
@@ -120,12 +128,13 @@ int run_bench_explore(bool json, bool include_large) {
       j.key("cells").value(static_cast<std::size_t>(w.map.width) * w.map.height);
       put(j, "hnn", hnn);
       put(j, "hnn_ks0", shortest);
+      put(j, "hnn_bounded", bounded);
       put(j, "dstar_lite", dstar);
       j.key("safety_length_cost").value(shortest.length > 0 ? hnn.length / shortest.length - 1.0 : 0.0, 4);
       j.end_object();
       std::printf("%s\n", j.str().c_str());
     } else {
-      const std::pair<const char*, const RunSummary*> rows[] = {{"hnn ks=5", &hnn}, {"hnn ks=0", &shortest}, {"d*lite", &dstar}};
+      const std::pair<const char*, const RunSummary*> rows[] = {{"hnn ks=5", &hnn}, {"hnn ks=0", &shortest}, {"hnn bound=4", &bounded}, {"d*lite", &dstar}};
       for (const auto& [label, s] : rows) {
         std::printf("%-11s %-12s %-11s %9zu %9.1f %9.2f %12.0f %12.0f\n", w.name.c_str(), label, s->status.c_str(), s->decisions,
                     s->length, s->min_clearance, s->replan_us_median, s->replan_us_max);

@@ -41,6 +41,8 @@ void print_explore_help(std::FILE* out) {
                "  --radius R          perception radius in cells (default 10)\n"
                "  --sense los|disc    los: walls hide what is behind them (default); disc: sense through walls\n"
                "  --sweeps N          CDTGSIM sweeps per decision (default 2)\n"
+               "  --sweep-bound K     sweep only the cells up to K BFS classes beyond the robot's\n"
+               "                      (default: every reachable cell, the paper's CDTGSIM)\n"
                "  --round-trip N      N legs: S->G, G->S, S->G, ... keeping the learned map (default 1)\n"
                "  --max-decisions N   give up a leg after N decisions (default 4 * cells)\n"
                "%s"
@@ -85,6 +87,10 @@ int parse_explore_options(int argc, char** argv, ExploreOptions& o) {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 100000) args.fail("--sweeps needs an integer from 1 to 100000");
       o.budget.sweeps = static_cast<std::uint32_t>(n);
+    } else if (option == "--sweep-bound") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, n) || n > 1000000) args.fail("--sweep-bound needs an integer from 0 to 1000000 (BFS classes)");
+      o.budget.classes_beyond_start = static_cast<std::uint32_t>(n);
     } else if (option == "--round-trip") {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 1000) args.fail("--round-trip needs an integer from 1 to 1000");
