@@ -79,12 +79,12 @@ class FixedHnnField {
       const std::size_t i = order[q];
       const Fixed sum = weighted_sum(i, flags[i]);
       if (sum.mantissa == 0) continue;  // no neighbour reached yet
-      const Fixed updated = multiply(sum, coefficient_[coefficient_slot(dist_sq[i])]);
+      const Fixed updated = multiply_nonzero(sum, coefficient_[coefficient_slot(dist_sq[i])]);
       // Kept only when higher: truncation can make a recomputed value a
       // unit lower than the one stored, and the ascent argument wants
       // values that never fall.
       const Fixed old{mantissa_[i], exponent_[i]};
-      if (!less(old, updated)) continue;
+      if (!stored_less(old, updated)) continue;
       if (TrackRise) max_rise = track_rise(max_rise, old, updated);
       store(i, updated);
     }
@@ -148,9 +148,20 @@ class FixedHnnField {
 #endif
   }
 
-  // a * b, both non-zero: the product of the mantissas lies in [2^30, 2^32).
+  // Stored values order by (exponent, mantissa) alone: a stored zero has
+  // kZeroExponent, below every non-zero value's exponent.
+  static bool stored_less(Fixed a, Fixed b) {
+    return a.exponent < b.exponent || (a.exponent == b.exponent && a.mantissa < b.mantissa);
+  }
+
+  // a * b, either may be zero.
   static Fixed multiply(Fixed a, Fixed b) {
     if (a.mantissa == 0 || b.mantissa == 0) return Fixed{0, kZeroExponent};
+    return multiply_nonzero(a, b);
+  }
+  // a * b, both non-zero (coefficients always are): the product of the
+  // mantissas lies in [2^30, 2^32).
+  static Fixed multiply_nonzero(Fixed a, Fixed b) {
     const std::uint32_t p = a.mantissa * b.mantissa;
     const std::int32_t exponent = a.exponent + b.exponent;
     if (p >= (1u << 31)) return Fixed{p >> 16, exponent + 1};
