@@ -135,30 +135,62 @@ class DistanceTransform {
         column_distance_[x - cx0] = g < kReach ? g : kReach;
       }
       DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
-      // The row pass on the window's columns into scratch, then the
-      // rectangle's part back.
-      row_by_window(window_row_, segment);
+      // The row pass over the window's columns (the margins supply column
+      // distances) for the rectangle's cells only, then those back.
+      row_by_window(window_row_, segment, x0 - cx0, x1 - cx0);
       for (std::int32_t x = x0; x <= x1; ++x) row[x] = window_row_[x - cx0];
     }
   }
 
  private:
   // Only x' with |x - x'| < g(x) can beat g(x)^2, and the border columns
-  // (g = 0) bound the search at the row ends.
-  void row_by_window(DistSq* row, const std::int32_t columns) {
+  // (g = 0) bound the search at the row ends. Writes row[first..last].
+  // Saturating transforms first find, per column, how far the nearest
+  // column closer than saturation lies: beyond that reach every candidate
+  // is saturated, so open cells (most of an unknown-as-free map) cost O(1).
+  void row_by_window(DistSq* row, const std::int32_t columns, std::int32_t first = 0, std::int32_t last = -1) {
+    if (last < 0) last = columns - 1;
     for (std::int32_t x = 0; x < columns; ++x) column_square_[x] = column_distance_[x] * column_distance_[x];
-    for (std::int32_t x = 0; x < columns; ++x) {
-      std::int32_t best = column_square_[x];
-      const std::int32_t reach = x < columns - 1 - x ? x : columns - 1 - x;
-      const std::int32_t limit = column_distance_[x] < reach ? column_distance_[x] : reach;
-      for (std::int32_t d = 1; d <= limit && d * d < best; ++d) {
-        const std::int32_t left = d * d + column_square_[x - d];
-        const std::int32_t right = d * d + column_square_[x + d];
-        const std::int32_t nearer = left < right ? left : right;
-        best = nearer < best ? nearer : best;
+    if constexpr (kSaturated) {
+      constexpr std::int32_t kTop = static_cast<std::int32_t>(DistSq(~DistSq{0}));
+      // near_gap_[x]: distance from x to the nearest column whose own
+      // square is below saturation (kTop + 1 when none within reach).
+      constexpr std::int32_t kFar = 1 << 20;
+      std::int32_t gap = kFar;
+      for (std::int32_t x = 0; x < columns; ++x) {
+        gap = column_square_[x] < kTop ? 0 : (gap < kFar ? gap + 1 : kFar);
+        near_gap_[x] = gap;
       }
-      row[x] = saturate(best);
+      gap = kFar;
+      for (std::int32_t x = columns - 1; x >= 0; --x) {
+        gap = column_square_[x] < kTop ? 0 : (gap < kFar ? gap + 1 : kFar);
+        if (gap < near_gap_[x]) near_gap_[x] = gap;
+      }
+      for (std::int32_t x = first; x <= last; ++x) {
+        // d^2 >= kTop for every near column: every candidate saturates.
+        if (near_gap_[x] * near_gap_[x] >= kTop) {
+          row[x] = static_cast<DistSq>(kTop);
+          continue;
+        }
+        row[x] = saturate(search_row(x, columns));
+      }
+      return;
     }
+    for (std::int32_t x = first; x <= last; ++x) row[x] = saturate(search_row(x, columns));
+  }
+
+  // min over |d| <= g(x) of d^2 + g(x + d)^2, stopping once d^2 cannot win.
+  std::int32_t search_row(std::int32_t x, std::int32_t columns) const {
+    std::int32_t best = column_square_[x];
+    const std::int32_t reach = x < columns - 1 - x ? x : columns - 1 - x;
+    const std::int32_t limit = column_distance_[x] < reach ? column_distance_[x] : reach;
+    for (std::int32_t d = 1; d <= limit && d * d < best; ++d) {
+      const std::int32_t left = d * d + column_square_[x - d];
+      const std::int32_t right = d * d + column_square_[x + d];
+      const std::int32_t nearer = left < right ? left : right;
+      best = nearer < best ? nearer : best;
+    }
+    return best;
   }
 
   // Meijster's lower envelope of the parabolas (x - i)^2 + g(i)^2.
@@ -222,6 +254,7 @@ class DistanceTransform {
   std::int32_t window_scanned_[kWindowColumns] = {};
   DistSq window_row_[kWindowColumns] = {};
   std::int32_t column_square_[Shape::kStride] = {};
+  std::int32_t near_gap_[kWindowColumns] = {};  // saturating transforms only
   std::int32_t envelope_site_[Shape::kStride] = {};
   std::int32_t envelope_start_[Shape::kStride] = {};
 };
