@@ -23,7 +23,9 @@ struct DistanceTransformTraits {
 };
 
 // DistSqT narrower than the traits' type saturates: a stored value equal to
-// its maximum means "at least that far" (compact planners use bytes).
+// the saturation (at most the type's maximum; set_saturation) means "at
+// least that far" (compact planners use bytes, saturated just beyond the
+// distances their parameters read).
 template <int W, int H, typename DistSqT = typename DistanceTransformTraits<W, H>::DistSq>
 class DistanceTransform {
  public:
@@ -88,31 +90,44 @@ class DistanceTransform {
   static constexpr std::int64_t kWindowBudget = 8;
 
  public:
+  // Saturating transforms: squared distances are stored as min(d^2, top),
+  // top in [1, the type's maximum] (the default). A change of saturation
+  // needs a compute() before the next update_window().
+  void set_saturation(std::uint32_t top) {
+    constexpr std::uint32_t kMax = static_cast<std::uint32_t>(DistSq(~DistSq{0}));
+    top_ = static_cast<std::int32_t>(top < 1 ? 1 : (top > kMax ? kMax : top));
+    reach_ = 1;
+    while (reach_ * reach_ < top_) ++reach_;  // the least reach with reach^2 >= top
+  }
+  std::int32_t saturation() const { return top_; }
+  // Cells beyond this distance cannot change a saturated value.
+  std::int32_t reach() const { return reach_; }
+
   // Saturating transforms only: recomputes the cells of the rectangle
   // [x0, x1] x [y0, y1] (padded coordinates) after obstacles changed inside
-  // it shrunk by kReach. Saturated values say nothing beyond kReach cells,
-  // so each cell's value depends on obstacles within kReach of it only;
-  // the obstacles read span the rectangle grown by kReach, clipped to the
+  // it shrunk by reach(). Saturated values say nothing beyond reach() cells,
+  // so each cell's value depends on obstacles within reach() of it only;
+  // the obstacles read span the rectangle grown by reach(), clipped to the
   // top-left `columns` x `rows` (the wall ring bounds it). Same values as
   // compute() on those cells, at a cost that grows with the rectangle.
-  static constexpr std::int32_t kReach = 16;  // 16^2 > 255: beyond every saturated value
   void update_window(const std::uint8_t* flags, DistSq* dist_sq, std::int32_t x0, std::int32_t y0, std::int32_t x1,
                      std::int32_t y1, std::int32_t columns, std::int32_t rows) {
     static_assert(kSaturated && sizeof(DistSq) == 1, "windowed updates need saturating byte distances");
     constexpr std::int32_t kStride = Shape::kStride;
-    const std::int32_t cx0 = x0 - kReach < 0 ? 0 : x0 - kReach;
-    const std::int32_t cx1 = x1 + kReach > columns - 1 ? columns - 1 : x1 + kReach;
-    const std::int32_t cy0 = y0 - kReach < 0 ? 0 : y0 - kReach;
-    const std::int32_t cy1 = y1 + kReach > rows - 1 ? rows - 1 : y1 + kReach;
+    const std::int32_t reach = reach_;
+    const std::int32_t cx0 = x0 - reach < 0 ? 0 : x0 - reach;
+    const std::int32_t cx1 = x1 + reach > columns - 1 ? columns - 1 : x1 + reach;
+    const std::int32_t cy0 = y0 - reach < 0 ? 0 : y0 - reach;
+    const std::int32_t cy1 = y1 + reach > rows - 1 ? rows - 1 : y1 + reach;
     const auto obstacle = [flags](std::int32_t x, std::int32_t y) {
       return (flags[static_cast<std::size_t>(y) * kStride + static_cast<std::size_t>(x)] & cell_flag::kObstacle) != 0;
     };
-    // Per column: rows since the last obstacle above (clamped at kReach),
+    // Per column: rows since the last obstacle above (clamped at reach),
     // and the next obstacle row at or below (-1: none found yet) from a
     // forward scan that never moves back, so O(1) per cell over the window.
     for (std::int32_t x = cx0; x <= cx1; ++x) {
-      std::int32_t up = kReach;
-      for (std::int32_t y = cy0; y < y0; ++y) up = obstacle(x, y) ? 0 : (up < kReach ? up + 1 : kReach);
+      std::int32_t up = reach;
+      for (std::int32_t y = cy0; y < y0; ++y) up = obstacle(x, y) ? 0 : (up < reach ? up + 1 : reach);
       window_up_[x] = up;
       window_below_[x] = -1;
       window_scanned_[x] = y0 - 1;
@@ -120,19 +135,19 @@ class DistanceTransform {
     const std::int32_t segment = cx1 - cx0 + 1;
     for (std::int32_t y = y0; y <= y1; ++y) {
       for (std::int32_t x = cx0; x <= cx1; ++x) {
-        window_up_[x] = obstacle(x, y) ? 0 : (window_up_[x] < kReach ? window_up_[x] + 1 : kReach);
+        window_up_[x] = obstacle(x, y) ? 0 : (window_up_[x] < reach ? window_up_[x] + 1 : reach);
         if (window_below_[x] >= 0 && window_below_[x] < y) window_below_[x] = -1;  // passed it
         if (window_below_[x] < 0) {
-          const std::int32_t last = y + kReach < cy1 ? y + kReach : cy1;
+          const std::int32_t last = y + reach < cy1 ? y + reach : cy1;
           std::int32_t r = window_scanned_[x] + 1 > y ? window_scanned_[x] + 1 : y;
           for (; r <= last && window_below_[x] < 0; ++r) {
             if (obstacle(x, r)) window_below_[x] = r;
           }
           window_scanned_[x] = r - 1 > window_scanned_[x] ? r - 1 : window_scanned_[x];
         }
-        const std::int32_t down = window_below_[x] >= 0 ? window_below_[x] - y : kReach;
+        const std::int32_t down = window_below_[x] >= 0 ? window_below_[x] - y : reach;
         const std::int32_t g = window_up_[x] < down ? window_up_[x] : down;
-        column_distance_[x - cx0] = g < kReach ? g : kReach;
+        column_distance_[x - cx0] = g < reach ? g : reach;
       }
       DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
       // The row pass over the window's columns (the margins supply column
@@ -152,24 +167,24 @@ class DistanceTransform {
     if (last < 0) last = columns - 1;
     for (std::int32_t x = 0; x < columns; ++x) column_square_[x] = column_distance_[x] * column_distance_[x];
     if constexpr (kSaturated) {
-      constexpr std::int32_t kTop = static_cast<std::int32_t>(DistSq(~DistSq{0}));
+      const std::int32_t top = top_;
       // near_gap_[x]: distance from x to the nearest column whose own
-      // square is below saturation (kTop + 1 when none within reach).
+      // square is below saturation (kFar when there is none).
       constexpr std::int32_t kFar = 1 << 20;
       std::int32_t gap = kFar;
       for (std::int32_t x = 0; x < columns; ++x) {
-        gap = column_square_[x] < kTop ? 0 : (gap < kFar ? gap + 1 : kFar);
+        gap = column_square_[x] < top ? 0 : (gap < kFar ? gap + 1 : kFar);
         near_gap_[x] = gap;
       }
       gap = kFar;
       for (std::int32_t x = columns - 1; x >= 0; --x) {
-        gap = column_square_[x] < kTop ? 0 : (gap < kFar ? gap + 1 : kFar);
+        gap = column_square_[x] < top ? 0 : (gap < kFar ? gap + 1 : kFar);
         if (gap < near_gap_[x]) near_gap_[x] = gap;
       }
       for (std::int32_t x = first; x <= last; ++x) {
-        // d^2 >= kTop for every near column: every candidate saturates.
-        if (near_gap_[x] * near_gap_[x] >= kTop) {
-          row[x] = static_cast<DistSq>(kTop);
+        // d^2 >= top to every unsaturated column: every candidate saturates.
+        if (near_gap_[x] * near_gap_[x] >= top) {
+          row[x] = static_cast<DistSq>(top);
           continue;
         }
         row[x] = saturate(search_row(x, columns));
@@ -225,11 +240,8 @@ class DistanceTransform {
   // grids this planner is meant for.
   static_assert(2.0 * (W + H + 4.0) * (W + H + 4.0) < 2147483647.0, "grid too large for int32 EDT arithmetic");
 
-  static DistSq saturate(std::int32_t squared) {
-    if (kSaturated) {
-      constexpr std::int32_t kTop = static_cast<std::int32_t>(DistSq(~DistSq{0}));
-      return static_cast<DistSq>(squared < kTop ? squared : kTop);
-    }
+  DistSq saturate(std::int32_t squared) const {
+    if (kSaturated) return static_cast<DistSq>(squared < top_ ? squared : top_);
     return static_cast<DistSq>(squared);
   }
 
@@ -245,6 +257,8 @@ class DistanceTransform {
     return (u * u - i * i + gu * gu - gi * gi) / (2 * (u - i));
   }
 
+  std::int32_t top_ = static_cast<std::int32_t>(DistSq(~DistSq{0}));
+  std::int32_t reach_ = kSaturated ? 16 : 0;  // 16^2 >= 255, the byte maximum
   std::int32_t column_distance_[Shape::kStride] = {};
   // update_window's per-column scan state and row scratch (byte
   // distances only; one element for the other types).

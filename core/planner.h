@@ -113,6 +113,15 @@ class Planner {
     field_.set_params(params_);
     field_stale_ = true;
     if (radius_changed) mark_whole_map_dirty();
+    if constexpr (DistanceTransform<W, H, DistSq>::kSaturated) {
+      // Saturate just beyond what the parameters read (C-space below r^2,
+      // safety below Dsafe^2): a map edit then reaches only that far.
+      const std::uint32_t top = needed_saturation(params_);
+      if (static_cast<std::int32_t>(top) != edt_.saturation()) {
+        edt_.set_saturation(top);
+        mark_whole_map_dirty();
+      }
+    }
     return check;
   }
   const HnnParams& params() const { return params_; }
@@ -120,6 +129,17 @@ class Planner {
   static double max_radius_cells() {
     return DistanceTransform<W, H, DistSq>::kSaturated ? std::sqrt(static_cast<double>(DistSq(~DistSq{0})))
                                                        : HUGE_VAL;
+  }
+
+  // Compact planners store min(d^2, this): every squared distance below
+  // ceil(r^2) (C-space) and ceil(Dsafe^2) (safety weights) stays exact,
+  // and a saturated value still reads as "clear of both". Clearances are
+  // reported up to its square root only.
+  static std::uint32_t needed_saturation(const HnnParams& params) {
+    const double radius_sq = std::ceil(params.robot_radius_cells * params.robot_radius_cells);
+    const double dsafe_sq = std::ceil(params.dsafe_cells * params.dsafe_cells);
+    const double top = radius_sq > dsafe_sq ? radius_sq : dsafe_sq;
+    return top < 1.0 ? 1u : (top > 255.0 ? 255u : static_cast<std::uint32_t>(top));
   }
 
   // ---- the map ----------------------------------------------------------
@@ -194,9 +214,9 @@ class Planner {
   }
 
   // EDT and C-space growth, only when the map changed since the last call.
-  // Compact planners' distances saturate within DistanceTransform::kReach
-  // cells, so when few cells changed they redo only the rectangle those
-  // cells can influence (the same result; a tick's few sonar changes then
+  // Compact planners' distances saturate within edt_.reach() cells, so
+  // when few cells changed they redo only the rectangle those cells can
+  // influence (the same result; a tick's few sonar changes then
   // cost a fraction of a full transform).
   void update_map() {
     if (!map_dirty_) return;
@@ -205,13 +225,13 @@ class Planner {
     bool whole = whole_map_dirty_ || dirty_x0_ > dirty_x1_;
     std::int32_t x0 = 0, y0 = 0, x1 = columns - 1, y1 = rows - 1;
     if constexpr (DistanceTransform<W, H, DistSq>::kSaturated) {
-      constexpr std::int32_t kReach = DistanceTransform<W, H, DistSq>::kReach;
+      const std::int32_t reach = edt_.reach();
       if (!whole) {
-        x0 = dirty_x0_ - kReach < 0 ? 0 : dirty_x0_ - kReach;
-        y0 = dirty_y0_ - kReach < 0 ? 0 : dirty_y0_ - kReach;
-        x1 = dirty_x1_ + kReach > columns - 1 ? columns - 1 : dirty_x1_ + kReach;
-        y1 = dirty_y1_ + kReach > rows - 1 ? rows - 1 : dirty_y1_ + kReach;
-        // A window's row pass searches up to kReach either side; past
+        x0 = dirty_x0_ - reach < 0 ? 0 : dirty_x0_ - reach;
+        y0 = dirty_y0_ - reach < 0 ? 0 : dirty_y0_ - reach;
+        x1 = dirty_x1_ + reach > columns - 1 ? columns - 1 : dirty_x1_ + reach;
+        y1 = dirty_y1_ + reach > rows - 1 ? rows - 1 : dirty_y1_ + reach;
+        // A window's row pass searches up to reach either side; past
         // about a third of the map the whole transform is cheaper.
         whole = 3 * (x1 - x0 + 1) * (y1 - y0 + 1) > columns * rows;
       }

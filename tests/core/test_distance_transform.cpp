@@ -1,7 +1,10 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <random>
+#include <utility>
 
 #include "core/planner.h"
 #include "port_posix/cli/planner_capacity.h"
@@ -77,13 +80,23 @@ TEST_CASE("Compact planners' windowed map updates equal a full recompute after e
   using Compact = Planner<kW, kH, kW * kH, 15, PlannerMemory::compact>;
   auto incremental = std::make_unique<Compact>();
   auto full = std::make_unique<Compact>();
+  auto exact = std::make_unique<Planner<kW, kH>>();  // unsaturated distances
+  // Saturation follows the parameters (max of ceil(r^2), ceil(Dsafe^2)):
+  // 25 (reach 5), 1 (reach 1), 225 (reach 15) and 241 (reach 16).
+  const auto [radius, dsafe] = GENERATE(std::make_pair(2.5, 5.0), std::make_pair(0.0, 0.0), std::make_pair(3.2, 15.0),
+                                        std::make_pair(15.5, 15.0));
   HnnParams params;
-  params.robot_radius_cells = 2.5;
+  params.robot_radius_cells = radius;
+  params.dsafe_cells = dsafe;
   REQUIRE(incremental->set_params(params) == ParamCheck::ok);
   REQUIRE(full->set_params(params) == ParamCheck::ok);
+  REQUIRE(exact->set_params(params) == ParamCheck::ok);
+  const double saturated_clearance = std::sqrt(static_cast<double>(Compact::needed_saturation(params)));
+  INFO("radius " << radius << " dsafe " << dsafe << " saturation " << Compact::needed_saturation(params));
   std::mt19937 rng(11);
   std::size_t windowed_edits = 0;
-  for (int round = 0; round < 300; ++round) {
+  const int rounds = radius == 2.5 ? 300 : 100;
+  for (int round = 0; round < rounds; ++round) {
     // A burst of edits close together (a sonar sweep), sometimes spread out.
     const int cx = static_cast<int>(rng() % kW), cy = static_cast<int>(rng() % kH);
     const int spread = round % 7 == 0 ? 40 : 3;
@@ -93,7 +106,9 @@ TEST_CASE("Compact planners' windowed map updates equal a full recompute after e
       const bool obstacle = rng() % 3 != 0;
       incremental->set_obstacle(c, obstacle);
       full->set_obstacle(c, obstacle);
+      exact->set_obstacle(c, obstacle);
     }
+    exact->update_map();
     incremental->update_map();
     windowed_edits += incremental->last_map_update_cells() < static_cast<std::size_t>((kW + 2) * (kH + 2)) ? 1 : 0;
     full->force_full_replan();
@@ -105,8 +120,11 @@ TEST_CASE("Compact planners' windowed map updates equal a full recompute after e
         REQUIRE(incremental->clearance(c) == full->clearance(c));
         REQUIRE(incremental->blocked(c) == full->blocked(c));
         for (int d = 0; d < 8; ++d) REQUIRE(incremental->move_legal(c, d) == full->move_legal(c, d));
+        // Saturation changes no C-space cell and no clearance below it.
+        REQUIRE(full->blocked(c) == exact->blocked(c));
+        REQUIRE(full->clearance(c) == std::min(exact->clearance(c), saturated_clearance));
       }
     }
   }
-  CHECK(windowed_edits > 200);
+  CHECK(windowed_edits > static_cast<std::size_t>(rounds * 2 / 3));
 }
