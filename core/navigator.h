@@ -1,7 +1,7 @@
 // One control tick of the robot (paper, Section VI.3): sense -> map ->
 // plan -> act. Sonar readings update the HIMM certainty grid, cells whose
 // obstacle state flips are passed to the HNN planner (which re-plans with
-// its sweep budget, restarting its field after new obstacles), and the
+// its sweep budget, restarting its field after added obstacles), and the
 // follower turns the path into wheel commands. Every step is bounded: the
 // readings per tick, the cells per reading and the planner's O(N) decision.
 #pragma once

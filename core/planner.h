@@ -8,9 +8,9 @@
 // On-line use (step 7): edit obstacles between decisions and call plan()
 // again. The field is kept (warm start) when the map did not change or only
 // lost obstacles: the old field is then still a sub-solution and sweeps keep
-// raising it. After any new obstacle, a new goal or new parameters the field
-// restarts from 0, because a warm start from a super-solution can create local
-// maxima (DESIGN.md, "No local maxima, and when that holds").
+// raising it. After any added obstacle, a changed goal or changed
+// parameters the field restarts from 0, because a warm start from a
+// super-solution can create local maxima (DESIGN.md, "No local maxima, and when that holds").
 //
 // Bounded sweeps (SweepBudget::classes_beyond_start = K): the BFS stops once
 // it holds every cell of class <= class(start) + K, and the sweeps update
@@ -255,8 +255,9 @@ class Planner {
   }
 
   // CDT from the goal (paper step 1) when the map, the goal or the bound
-  // changed, or when start lies beyond a bounded search. A new bound alone
-  // keeps the field (the map is the same, so it is still a sub-solution).
+  // changed, or when start lies beyond a bounded search. A changed bound
+  // alone keeps the field (the map is the same, so it is still a
+  // sub-solution).
   void update_order(Cell goal) { update_order(goal, goal, SweepBudget::kWholeMap); }
   void update_order(Cell goal, Cell start, std::uint32_t classes_beyond_start) {
     const Index goal_index = Shape::index(goal);
