@@ -169,7 +169,7 @@ class DistanceTransform {
     if constexpr (kSaturated) {
       const std::int32_t top = top_;
       // near_gap_[x]: distance from x to the nearest column whose own
-      // square is below saturation (kFar when there is none).
+      // square is below saturation (kFar, beyond any reach, when none).
       constexpr std::int32_t kFar = 1 << 20;
       std::int32_t gap = kFar;
       for (std::int32_t x = 0; x < columns; ++x) {
@@ -183,7 +183,7 @@ class DistanceTransform {
       }
       for (std::int32_t x = first; x <= last; ++x) {
         // d^2 >= top to every unsaturated column: every candidate saturates.
-        if (near_gap_[x] * near_gap_[x] >= top) {
+        if (near_gap_[x] >= reach_) {  // so gap^2 >= reach^2 >= top
           row[x] = static_cast<DistSq>(top);
           continue;
         }
