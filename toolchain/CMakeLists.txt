@@ -46,9 +46,10 @@ set_tests_properties(heap_ban_link_fails PROPERTIES TIMEOUT 120 LABELS target)
 
 # The budgets table (toolchain/size_report.cmake): `cmake --build --preset
 # <preset> --target size-report` prints it, the firmware_budgets test fails
-# when RAM (or, on the M4F, flash) is over. The tick budget is reported on
-# every run and fails the test only with SAFEPATH_ENFORCE_TICK_BUDGET=ON:
-# the worst tick is not yet within it (README, "Budgets").
+# when RAM (or, on the M4F, flash) is over, or the worst tick passes its
+# regression ceiling. The tick budget is reported on every run and fails
+# the test only with SAFEPATH_ENFORCE_TICK_BUDGET=ON: the worst tick is not
+# yet within it (README, "Budgets").
 option(SAFEPATH_ENFORCE_TICK_BUDGET "fail firmware_budgets when the worst navigator tick is over budget" OFF)
 string(REPLACE ";" " " _emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/size_report_config.cmake CONTENT
@@ -61,6 +62,7 @@ separate_arguments(EMULATOR UNIX_COMMAND \"${_emulator}\")
 set(ENFORCE_FLASH ${SAFEPATH_ENFORCE_FLASH})
 set(ENFORCE_TICK ${SAFEPATH_ENFORCE_TICK_BUDGET})
 set(TICK_BUDGET ${SAFEPATH_TICK_BUDGET})
+set(TICK_CEILING ${SAFEPATH_TICK_CEILING})
 set(CLOCK_MHZ ${SAFEPATH_CLOCK_MHZ})
 ")
 set(_size_report ${CMAKE_COMMAND} -DCONFIG=${CMAKE_BINARY_DIR}/size_report_config.cmake -P

@@ -6,7 +6,8 @@
 #   cmake -DCONFIG=<build>/size_report_config.cmake -P toolchain/size_report.cmake
 # CONFIG (written at configure time) sets TARGET_NAME, SIZE_TOOL, NM_TOOL,
 # FIRMWARE, TARGET_TESTS, EMULATOR (a list), ENFORCE_FLASH, ENFORCE_TICK,
-# TICK_BUDGET, CLOCK_MHZ.
+# TICK_BUDGET, TICK_CEILING (a regression ceiling, always enforced),
+# CLOCK_MHZ.
 cmake_minimum_required(VERSION 3.25)
 include("${CONFIG}")
 
@@ -88,6 +89,7 @@ verdict("RAM" ${ram_bytes} ${kRamLimit} ON ram_result)
 verdict("bytes per cell" ${per_cell_x100} "${kAimBytesPerCell}00" OFF per_cell_result)
 verdict("tick" ${tick_max} ${TICK_BUDGET} ${ENFORCE_TICK} tick_result)
 verdict("tick period" ${tick_max} ${period_instructions} OFF period_result)
+verdict("tick regression ceiling" ${tick_max} ${TICK_CEILING} ON ceiling_result)
 
 function(row label measured limit result)
   string(LENGTH "${label}" n)
@@ -109,6 +111,7 @@ row("RAM: .data + .bss (B)" ${ram_bytes} ${kRamLimit} "${ram_result}")
 row("  RAM beyond 8 KiB, B per cell" "${per_cell_whole}.${per_cell_frac}" ${kAimBytesPerCell} "${per_cell_result} (aim)")
 row("stack reserve, separate (B)" ${stack_bytes} "-" "")
 row("navigator tick, worst (instr)" ${tick_max} ${TICK_BUDGET} "${tick_result}")
+row("  vs regression ceiling" ${tick_max} ${TICK_CEILING} "${ceiling_result}")
 row("navigator tick, median (instr)" ${tick_median} "-" "")
 row("worst tick vs 0.1 s at ${CLOCK_MHZ} MHz" ${tick_max} ${period_instructions} "${period_result}")
 if(failures)
