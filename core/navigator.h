@@ -206,17 +206,17 @@ class Navigator {
     return changed;
   }
 
-  // cos/sin of each disc's mount angle, recomputed when the mount table
-  // changes (normally once).
+  // cos/sin of each disc's mount angle, recomputed for a disc whose angle
+  // differs from the cached one (normally only on the first tick).
   void cache_mount_turns(const NavigatorInput& in) {
-    if (in.mounts == cached_mounts_ && in.mount_count == cached_mount_count_) return;
     for (std::size_t d = 0; d < in.mount_count && d < kMaxDiscs; ++d) {
+      if (mount_cached_[d] && in.mounts[d].heading_deg == cached_heading_deg_[d]) continue;
       const double turn = in.mounts[d].heading_deg * kPiValue / 180.0;
       mount_cos_[d] = std::cos(turn);
       mount_sin_[d] = std::sin(turn);
+      cached_heading_deg_[d] = in.mounts[d].heading_deg;
+      mount_cached_[d] = true;
     }
-    cached_mounts_ = in.mounts;
-    cached_mount_count_ = in.mount_count;
   }
 
   void act(NavigatorOutput& out) {
@@ -288,8 +288,8 @@ class Navigator {
   double last_range_mm_[kMaxDiscs] = {};
   double mount_cos_[kMaxDiscs] = {};
   double mount_sin_[kMaxDiscs] = {};
-  const SonarMount* cached_mounts_ = nullptr;
-  std::size_t cached_mount_count_ = 0;
+  std::int16_t cached_heading_deg_[kMaxDiscs] = {};
+  bool mount_cached_[kMaxDiscs] = {};
   double flank_cos_[2] = {1.0, 1.0};  // the beam's half and full flank angle
   double flank_sin_[2] = {0.0, 0.0};
   const SonarMount* mounts_ = nullptr;
