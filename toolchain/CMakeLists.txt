@@ -37,6 +37,15 @@ set_target_properties(safepath-firmware PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CM
 add_test(NAME firmware_image_runs COMMAND safepath-firmware)
 set_tests_properties(firmware_image_runs PROPERTIES TIMEOUT 60 LABELS target)
 
+# Proof that a crash is reported and fails fast: an image that faults on
+# purpose must print the HardFault report and exit 99.
+add_executable(fault_probe firmware/fault_probe.cpp)
+safepath_cortex_image(fault_probe)
+add_test(NAME hard_fault_reported
+         COMMAND ${CMAKE_COMMAND} -DCONFIG=${CMAKE_BINARY_DIR}/size_report_config.cmake -DIMAGE=$<TARGET_FILE:fault_probe>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_fault.cmake)
+set_tests_properties(hard_fault_reported PROPERTIES TIMEOUT 60 LABELS target)
+
 # Proof that the ban bites: an image that uses std::vector must fail to link.
 add_executable(heap_ban_probe EXCLUDE_FROM_ALL firmware/heap_ban_probe.cpp)
 safepath_cortex_image(heap_ban_probe)

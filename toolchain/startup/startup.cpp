@@ -28,6 +28,7 @@ int* __errno() {
 }
 }
 
+#if !defined(__ARM_ARCH_6M__)
 namespace {
 
 void write_hex(const char* label, std::uint32_t value) {
@@ -43,13 +44,18 @@ void write_hex(const char* label, std::uint32_t value) {
 }
 
 }  // namespace
+#endif
 
 extern "C" [[noreturn]] void HardFault_Handler() {
+  safepath::board::semihost_write("FAULT: HardFault\n");
+#if defined(__ARM_ARCH_6M__)
+  // ARMv6-M has no CFSR/HFSR (the addresses are reserved there).
+#else
   const std::uint32_t cfsr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED28u);
   const std::uint32_t hfsr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED2Cu);
-  safepath::board::semihost_write("FAULT: HardFault\n");
   write_hex("CFSR ", cfsr);
   write_hex("HFSR ", hfsr);
+#endif
   safepath::board::semihost_exit(99);
 }
 
