@@ -16,14 +16,17 @@
 
 namespace safepath {
 
+// A class bound meaning "search the whole map" (ConstrainedDistance and
+// SweepBudget::classes_beyond_start).
+inline constexpr std::uint32_t kWholeMapClasses = 0xFFFFFFFFu;
+
 template <int W, int H>
 class ConstrainedDistance {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
 
-  // "Search the whole map" for compute()'s classes_beyond_start.
-  static constexpr std::uint32_t kWholeMap = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kWholeMap = kWholeMapClasses;
 
   // flags: padded cell flags; cells with any cell_flag::kBlocked bit are
   // walls. Sets cell_flag::kReached on exactly the cells the search reaches

@@ -96,8 +96,7 @@ class DistanceTransform {
   void set_saturation(std::uint32_t top) {
     constexpr std::uint32_t kMax = static_cast<std::uint32_t>(DistSq(~DistSq{0}));
     top_ = static_cast<std::int32_t>(top < 1 ? 1 : (top > kMax ? kMax : top));
-    reach_ = 1;
-    while (reach_ * reach_ < top_) ++reach_;  // the least reach with reach^2 >= top
+    reach_ = reach_for(top_);
   }
   std::int32_t saturation() const { return top_; }
   // Cells beyond this distance cannot change a saturated value.
@@ -257,8 +256,14 @@ class DistanceTransform {
     return (u * u - i * i + gu * gu - gi * gi) / (2 * (u - i));
   }
 
+  // The least reach with reach^2 >= top.
+  static constexpr std::int32_t reach_for(std::int32_t top) {
+    std::int32_t reach = 1;
+    while (reach * reach < top) ++reach;
+    return reach;
+  }
   std::int32_t top_ = static_cast<std::int32_t>(DistSq(~DistSq{0}));
-  std::int32_t reach_ = kSaturated ? 16 : 0;  // 16^2 >= 255, the byte maximum
+  std::int32_t reach_ = kSaturated ? reach_for(top_) : 0;
   std::int32_t column_distance_[Shape::kStride] = {};
   // update_window's per-column scan state and row scratch (byte
   // distances only; one element for the other types).

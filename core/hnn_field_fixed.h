@@ -33,8 +33,8 @@ class FixedHnnField {
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
   // Safety coefficients by squared obstacle distance. With byte distances
-  // (compact planners) the table covers every byte value, so the sweep
-  // indexes it without a clamp.
+  // (compact planners) the table covers every byte value, so the clamp in
+  // coefficient_slot compiles away.
   static constexpr std::size_t kSafetyCount = static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
   static constexpr std::size_t kCoefficientCount = kSafetyCount > 256 ? kSafetyCount : 256;
   static constexpr std::int32_t kZeroExponent = ExtFloat::kZeroExponent;
@@ -122,12 +122,6 @@ class FixedHnnField {
     if (x.mantissa == 0) return ExtFloat::zero();
     return ExtFloat{static_cast<float>(x.mantissa) * (1.0f / static_cast<float>(kOne)), x.exponent};
   }
-  static bool less(Fixed a, Fixed b) {
-    if (a.mantissa == 0) return b.mantissa != 0;
-    if (b.mantissa == 0) return false;
-    return a.exponent < b.exponent || (a.exponent == b.exponent && a.mantissa < b.mantissa);
-  }
-
   // Bit index of the leading one of v, for v in [2^26, 2^32).
   static std::uint32_t leading_bit(std::uint32_t v) {
 #if defined(__GNUC__) && (!defined(__arm__) || defined(__ARM_FEATURE_CLZ))
@@ -148,8 +142,8 @@ class FixedHnnField {
 #endif
   }
 
-  // Stored values order by (exponent, mantissa) alone: a stored zero has
-  // kZeroExponent, below every non-zero value's exponent.
+  // Stored and computed values order by (exponent, mantissa) alone: a zero
+  // always carries kZeroExponent, below every non-zero value's exponent.
   static bool stored_less(Fixed a, Fixed b) {
     return a.exponent < b.exponent || (a.exponent == b.exponent && a.mantissa < b.mantissa);
   }
@@ -227,7 +221,7 @@ class FixedHnnField {
     const Fixed sum = weighted_sum(target, flags[target]);
     const Fixed updated = add(input_, multiply(sum, coefficient_[coefficient_slot(dist_sq[target])]));
     const Fixed old{mantissa_[target], exponent_[target]};
-    if (!less(old, updated)) return 0.0f;
+    if (!stored_less(old, updated)) return 0.0f;
     store(target, updated);
     return track_rise(0.0f, old, updated);
   }

@@ -43,7 +43,7 @@
 namespace safepath {
 
 struct SweepBudget {
-  static constexpr std::uint32_t kWholeMap = 0xFFFFFFFFu;
+  static constexpr std::uint32_t kWholeMap = kWholeMapClasses;
   std::uint32_t sweeps = 2;          // sweeps per decision (the paper's setting)
   bool until_converged = false;      // instead: sweep until the field settles
   float tolerance = 1e-6f;           // converged when no x rose by more than this (relative)

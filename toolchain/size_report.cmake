@@ -42,19 +42,21 @@ if(NOT rc EQUAL 0 OR NOT nm_text MATCHES "([0-9a-fA-F]+) [aA] _stack_size")
 endif()
 math(EXPR stack_bytes "0x${CMAKE_MATCH_1}" OUTPUT_FORMAT DECIMAL)
 
+# Runs `image` under QEMU; it must exit 0 and print `pattern`, whose first
+# group lands in `out_var` and whose whole output in `output_var`.
+function(run_image image timeout_s pattern out_var output_var)
+  execute_process(COMMAND ${EMULATOR} "${image}" OUTPUT_VARIABLE out ERROR_VARIABLE err RESULT_VARIABLE rc
+                  TIMEOUT ${timeout_s})
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "${pattern}")
+    fail("${image} failed (${rc}); its output:\n${out}${err}")
+  endif()
+  set(${out_var} ${CMAKE_MATCH_1} PARENT_SCOPE)
+  set(${output_var} "${out}" PARENT_SCOPE)
+endfunction()
+
 # The firmware states its map size; the test image its worst tick.
-execute_process(COMMAND ${EMULATOR} "${FIRMWARE}" OUTPUT_VARIABLE firmware_out ERROR_VARIABLE firmware_err
-                RESULT_VARIABLE rc TIMEOUT 60)
-if(NOT rc EQUAL 0 OR NOT firmware_out MATCHES "firmware_map_cells: ([0-9]+)")
-  fail("the firmware image did not run (${rc}): ${firmware_out}${firmware_err}")
-endif()
-set(cells ${CMAKE_MATCH_1})
-execute_process(COMMAND ${EMULATOR} "${TARGET_TESTS}" OUTPUT_VARIABLE tests_out ERROR_VARIABLE tests_err
-                RESULT_VARIABLE rc TIMEOUT 300)
-if(NOT rc EQUAL 0 OR NOT tests_out MATCHES "tick_instructions_max: ([0-9]+)")
-  fail("the on-target test image failed (${rc}); its output:\n${tests_out}${tests_err}")
-endif()
-set(tick_max ${CMAKE_MATCH_1})
+run_image("${FIRMWARE}" 60 "firmware_map_cells: ([0-9]+)" cells firmware_out)
+run_image("${TARGET_TESTS}" 300 "tick_instructions_max: ([0-9]+)" tick_max tests_out)
 if(tests_out MATCHES "firmware_tick_instructions: [0-9]+ over [0-9]+ ticks, median ([0-9]+)")
   set(tick_median ${CMAKE_MATCH_1})
 else()
