@@ -20,7 +20,10 @@ namespace safepath {
 // SweepBudget::classes_beyond_start).
 inline constexpr std::uint32_t kWholeMapClasses = 0xFFFFFFFFu;
 
-template <int W, int H>
+// Interleave: reorder each class for hosts (see interleave()); a
+// microcontroller has no store forwarding to stall, so there it only
+// costs instructions.
+template <int W, int H, bool Interleave = true>
 class ConstrainedDistance {
  public:
   using Shape = GridShape<W, H>;
@@ -68,7 +71,7 @@ class ConstrainedDistance {
     std::size_t count = 1;      // a local: stores to flags may alias members
     for (std::size_t head = 0; head < count; ++head) {
       if (head == class_end) {
-        interleave(head, count);
+        if (Interleave) interleave(head, count);
         class_end = count;
         ++head_class;  // the queue now holds all of class head_class
         if (bounded && last_class == kWholeMap && (flags[start] & cell_flag::kReached)) {
@@ -124,7 +127,7 @@ class ConstrainedDistance {
     for (std::size_t q = 0; q < size; ++q) order_[begin + q] = scratch_[q];
   }
 
-  static constexpr std::size_t kScratch = 4 * static_cast<std::size_t>(W + H);
+  static constexpr std::size_t kScratch = Interleave ? 4 * static_cast<std::size_t>(W + H) : 1;
   Index scratch_[kScratch] = {};
   Index order_[Shape::kCells] = {};
   std::size_t order_count_ = 0;

@@ -53,6 +53,11 @@ class HnnField {
     }
   }
 
+  static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
+  // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
+  void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
+  void clear() { reset(); }
+
   // x = 0 on the top-left `columns` x `rows` of the padded grid (cells
   // beyond a smaller map are never written, so they stay 0).
   void reset(std::size_t columns = Shape::kStride, std::size_t rows = H + 2) {

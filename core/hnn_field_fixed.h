@@ -58,6 +58,11 @@ class FixedHnnField {
     }
   }
 
+  static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
+  // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
+  void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
+  void clear() { reset(); }
+
   void reset(std::size_t columns = Shape::kStride, std::size_t rows = H + 2) {
     for (std::size_t y = 0; y < rows; ++y) {
       const std::size_t row = y * static_cast<std::size_t>(Shape::kStride);

@@ -69,14 +69,19 @@ constexpr const char* to_message(ParamCheck check) {
   return "unknown parameter error";
 }
 
+// Exponent range (in bits of x) of the ExtFloat and fixed-point fields; a
+// field with a narrower one passes its own to check_params.
+constexpr double kDefaultExponentRangeBits = static_cast<double>(1 << 27);
+
 // Largest decay in bits per path step the exponent range allows over a
 // path that visits every one of `cell_count` cells.
-constexpr double max_bits_per_step(double cell_count) {
-  return static_cast<double>(1 << 27) / (cell_count + 1.0);
+constexpr double max_bits_per_step(double cell_count, double exponent_range_bits = kDefaultExponentRangeBits) {
+  return exponent_range_bits / (cell_count + 1.0);
 }
 
 inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, double cell_count,
-                               double max_radius_cells = HUGE_VAL) {
+                               double max_radius_cells = HUGE_VAL,
+                               double exponent_range_bits = kDefaultExponentRangeBits) {
   if (!std::isfinite(p.A) || !std::isfinite(p.m) || !std::isfinite(p.I) || !std::isfinite(p.ks) ||
       !std::isfinite(p.dsafe_cells) || !std::isfinite(p.robot_radius_cells)) {
     return ParamCheck::not_finite;
@@ -94,9 +99,9 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
   // penalty (d_i = 1), in bits.
   const double step_bits = std::log2(p.A / p.m) +
                            (1.0 + kDiagonalWeightExponent + p.ks) * -std::log2(p.decay());
-  if (!(step_bits < max_bits_per_step(cell_count))) return ParamCheck::decay_too_steep;
+  if (!(step_bits < max_bits_per_step(cell_count, exponent_range_bits))) return ParamCheck::decay_too_steep;
   const double input_bits = std::fabs(std::log2(p.I / p.A));
-  if (!(input_bits < static_cast<double>(1 << 26))) return ParamCheck::decay_too_steep;
+  if (!(input_bits < 0.5 * exponent_range_bits)) return ParamCheck::decay_too_steep;
   return ParamCheck::ok;
 }
 

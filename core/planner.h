@@ -36,6 +36,7 @@
 #include "core/grid.h"
 #include "core/hnn_field.h"
 #include "core/hnn_field_fixed.h"
+#include "core/hnn_field_paged.h"
 #include "core/hnn_params.h"
 #include "core/path.h"
 #include "core/status.h"
@@ -67,7 +68,11 @@ struct SweepReport {
 //            only, for MCUs without an FPU) and squared distances
 //            saturated at 255 (clearances read at most 15.97 cells, which
 //            bounds Dsafe and the robot radius): 10 bytes per cell.
-enum class PlannerMemory : unsigned char { fast, compact };
+//   compact_fpu: as compact, with the paged single-float potential
+//            (hnn_field_paged.h) for MCUs with a single-precision FPU
+//            (Cortex-M4F, M7): 10 bytes per cell, a third of the sweep's
+//            instructions there.
+enum class PlannerMemory : unsigned char { fast, compact, compact_fpu };
 
 template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells>
 struct PlannerStorage {
@@ -75,12 +80,21 @@ struct PlannerStorage {
   using DistSq = typename DistanceTransformTraits<W, H>::DistSq;
 };
 template <int W, int H, int MaxSafeDistanceCells>
-struct PlannerStorage<W, H, PlannerMemory::compact, MaxSafeDistanceCells> {
-  using Field = FixedHnnField<W, H, MaxSafeDistanceCells>;
+struct CompactDistances {
   using DistSq = std::uint8_t;
   static_assert(H + 2 <= 255, "compact planners keep column distances in a byte: H + 2 <= 255");
   static_assert(MaxSafeDistanceCells * MaxSafeDistanceCells < 255,
                 "compact planners saturate squared distances at 255: MaxSafeDistanceCells <= 15");
+};
+template <int W, int H, int MaxSafeDistanceCells>
+struct PlannerStorage<W, H, PlannerMemory::compact, MaxSafeDistanceCells>
+    : CompactDistances<W, H, MaxSafeDistanceCells> {
+  using Field = FixedHnnField<W, H, MaxSafeDistanceCells>;
+};
+template <int W, int H, int MaxSafeDistanceCells>
+struct PlannerStorage<W, H, PlannerMemory::compact_fpu, MaxSafeDistanceCells>
+    : CompactDistances<W, H, MaxSafeDistanceCells> {
+  using Field = PagedHnnField<W, H, MaxSafeDistanceCells>;
 };
 
 template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H,
@@ -106,7 +120,8 @@ class Planner {
   // returns bad_params until valid ones are set.
   ParamCheck set_params(const HnnParams& params) {
     const ParamCheck check = check_params(params, static_cast<double>(MaxSafeDistanceCells),
-                                          static_cast<double>(Shape::kCells), max_radius_cells());
+                                          static_cast<double>(Shape::kCells), max_radius_cells(),
+                                          Storage::Field::kExponentRangeBits);
     params_valid_ = check == ParamCheck::ok;
     if (!params_valid_) return check;
     const bool radius_changed = params.robot_radius_cells != params_.robot_radius_cells;
@@ -154,7 +169,7 @@ class Planner {
       flags_[i] = (Shape::is_border(i) || c.x >= width_ || c.y >= height_) ? cell_flag::kObstacle : 0;
       dist_sq_[i] = 0;
     }
-    field_.reset();  // the whole grid: later resets cover only the active map
+    field_.clear();  // the whole grid, and what it learnt: later resets cover only the active map
     mark_whole_map_dirty();
     field_stale_ = true;
     return true;
@@ -247,6 +262,7 @@ class Planner {
       edt_.compute(flags_, dist_sq_, columns, rows);
     }
     grow_and_legalise(x0, y0, x1, y1);
+    field_.map_changed(x0, y0, x1, y1);
     last_map_update_cells_ = static_cast<std::size_t>(x1 - x0 + 1) * static_cast<std::size_t>(y1 - y0 + 1);
     map_dirty_ = false;
     whole_map_dirty_ = false;
@@ -263,7 +279,10 @@ class Planner {
   void update_order(Cell goal, Cell start, std::uint32_t classes_beyond_start) {
     const Index goal_index = Shape::index(goal);
     const Index start_index = Shape::index(start);
-    if (goal_index != goal_index_) field_stale_ = true;
+    if (goal_index != goal_index_) {
+      field_stale_ = true;
+      field_cleared_ = true;  // nothing of the last target's field helps
+    }
     const bool start_beyond = cdt_.bounded() && !(flags_[start_index] & cell_flag::kReached);
     if (order_stale_ || goal_index != goal_index_ || classes_beyond_start != order_bound_ || start_beyond) {
       cdt_.compute(flags_, goal_index, static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()),
@@ -272,10 +291,15 @@ class Planner {
       order_bound_ = classes_beyond_start;
       order_stale_ = false;
     }
-    if (field_stale_) {
+    if (field_cleared_) {
+      field_.clear();
+    } else if (field_stale_) {
       field_.reset(static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()));
+    }
+    if (field_stale_ || field_cleared_) {
       field_sweeps_ = 0;
       field_stale_ = false;
+      field_cleared_ = false;
     }
   }
 
@@ -459,7 +483,8 @@ class Planner {
   std::uint8_t free_rows_[3][Shape::kStride] = {};  // scratch rows for update_map
   DistSq dist_sq_[Shape::kPaddedCells] = {};
   DistanceTransform<W, H, DistSq> edt_;
-  ConstrainedDistance<W, H> cdt_;
+  // Compact planners are for microcontrollers: no interleaved classes.
+  ConstrainedDistance<W, H, Memory == PlannerMemory::fast> cdt_;
   typename Storage::Field field_;
   Path path_;
   HnnParams params_{};
@@ -477,6 +502,7 @@ class Planner {
   bool order_stale_ = true;
   std::uint32_t order_bound_ = SweepBudget::kWholeMap;  // classes_beyond_start of the current order
   bool field_stale_ = true;
+  bool field_cleared_ = false;
   bool ascent_failed_ = false;
 };
 

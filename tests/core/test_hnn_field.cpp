@@ -1,5 +1,6 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <type_traits>
@@ -15,20 +16,26 @@ namespace {
 
 using FastSmall = Planner<18, 14>;
 using CompactSmall = Planner<18, 14, 18 * 14, 15, PlannerMemory::compact>;
+using CompactFpuSmall = Planner<18, 14, 18 * 14, 15, PlannerMemory::compact_fpu>;
 
 // The fast field's float mantissas agree with the reference to float
 // precision; the compact field truncates to 16 bits per update, so its
 // error in ln x grows with the number of updates between a cell and the
-// target (about 2^-15 each), hence a margin per BFS class.
+// target (about 2^-15 each), hence a margin per BFS class. The paged
+// field rounds as the fast one does; across a page seam it drops terms
+// below 2^-25 of the largest, at most once per class.
 template <typename P>
 double log_margin(int bfs_class) {
   if constexpr (std::is_same_v<P, FastSmall>) return 2e-5;
+  if constexpr (std::is_same_v<P, CompactFpuSmall>) return 2e-5 + 1e-6 * (1 + bfs_class);
   return 2e-5 + 1.5e-4 * (1 + bfs_class);
 }
 
+// Returns the widest span of log2 x seen on a map (binary orders).
 template <typename P>
-void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool converge) {
+double compare_with_reference(double ks, double dsafe, double A, int sweeps, bool converge) {
   auto planner = std::make_unique<P>();
+  double widest_span = 0.0;
   for (std::uint32_t seed = 1; seed <= 40; ++seed) {
     const auto map = posix::random_blocks_map(18, 14, 0.12 + 0.02 * (seed % 6), seed);
     const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 18), static_cast<int>(seed * 3 % 14));
@@ -67,6 +74,7 @@ void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool 
     rp.dsafe = dsafe;
     rp.A = A;
     const auto x = test::reference_field(map, goal.x, goal.y, rp, order, converge ? 400 : sweeps);
+    double lowest = 0.0;
     for (int y = 0; y < 14; ++y) {
       for (int cx = 0; cx < 18; ++cx) {
         const double ref = x[static_cast<std::size_t>(y) * 18 + cx];
@@ -77,26 +85,46 @@ void compare_with_reference(double ks, double dsafe, double A, int sweeps, bool 
         } else {
           REQUIRE(ref > 1e-300);  // the reference itself must not have underflowed
           REQUIRE(got == Approx(std::log(ref)).margin(log_margin<P>(dist[static_cast<std::size_t>(y) * 18 + cx])));
+          lowest = std::min(lowest, std::log2(ref));
         }
       }
     }
+    widest_span = std::max(widest_span, planner->potential(goal).log2() - lowest);
   }
+  return widest_span;
 }
 
 }  // namespace
 
 TEMPLATE_TEST_CASE("Field after 1 and 2 sweeps equals a double-precision Gauss-Seidel reference", "[core][hnn]",
-                   FastSmall, CompactSmall) {
+                   FastSmall, CompactSmall, CompactFpuSmall) {
   compare_with_reference<TestType>(5.0, 5.0, 32.0, 1, false);
   compare_with_reference<TestType>(5.0, 5.0, 32.0, 2, false);
   compare_with_reference<TestType>(0.0, 5.0, 16.0, 2, false);
+  // A steep decay: x spans more than page 0's 218 binary orders below the
+  // target (hnn_field_paged.h), so the paged field crosses page seams.
+  CHECK(compare_with_reference<TestType>(5.0, 5.0, 256.0, 2, false) > 218.0);
 }
 
 TEMPLATE_TEST_CASE("Converged field equals the double-precision equilibrium", "[core][hnn]", FastSmall,
-                   CompactSmall) {
+                   CompactSmall, CompactFpuSmall) {
   compare_with_reference<TestType>(5.0, 5.0, 32.0, 0, true);
   compare_with_reference<TestType>(10.0, 4.0, 12.0, 0, true);
   compare_with_reference<TestType>(0.0, 0.0, 32.0, 0, true);
+  CHECK(compare_with_reference<TestType>(5.0, 5.0, 256.0, 0, true) > 218.0);
+}
+
+TEST_CASE("The steep-decay reference case spans more than one page of the paged field", "[core][hnn]") {
+  // Page 0 holds 218 binary orders below the target (hnn_field_paged.h).
+  auto planner = std::make_unique<CompactFpuSmall>();
+  HnnParams params;
+  params.A = 4096.0;
+  REQUIRE(planner->set_params(params) == ParamCheck::ok);
+  REQUIRE(planner->plan(Cell{0, 0}, Cell{17, 13}, SweepBudget{}) == PlanStatus::ok);
+  const ExtFloat near = planner->potential(Cell{17, 13});
+  const ExtFloat far = planner->potential(Cell{0, 0});
+  REQUIRE_FALSE(far.is_zero());
+  CHECK(near.log2() - far.log2() > 218.0);
 }
 
 TEST_CASE("The potential never underflows: a 385x385 maze with a 20,000-step path", "[core][hnn][underflow]") {

@@ -20,10 +20,11 @@ namespace {
 constexpr int kSize = 40;
 using FastPlanner = Planner<kSize, kSize>;
 using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact>;
+using CompactFpuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu>;
 }  // namespace
 
 TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds of random sequences", "[core][online]",
-                   FastPlanner, CompactPlanner) {
+                   FastPlanner, CompactPlanner, CompactFpuPlanner) {
   auto planner = std::make_unique<TestType>();
   std::size_t cycles = 0;
   std::size_t warm_cycles = 0;

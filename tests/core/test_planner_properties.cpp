@@ -19,6 +19,7 @@ namespace {
 constexpr int kSize = 56;
 using TestPlanner = Planner<kSize, kSize>;
 using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact>;
+using CompactFpuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu>;
 
 posix::GridMap generated_map(std::uint32_t seed) {
   const int w = 24 + static_cast<int>(seed * 13 % (kSize - 23));
@@ -57,7 +58,7 @@ double share_touching(const TestPlanner& planner) {
 }  // namespace
 
 TEMPLATE_TEST_CASE("Path exists iff reachable, every step legal, no local maxima after 1, 2 sweeps and convergence",
-                   "[core][planner][property]", TestPlanner, CompactPlanner) {
+                   "[core][planner][property]", TestPlanner, CompactPlanner, CompactFpuPlanner) {
   auto planner = std::make_unique<TestType>();
   int with_path = 0;
   int without_path = 0;
@@ -117,22 +118,29 @@ TEST_CASE("With ks = 0 and convergence, paths are octile-optimal within 0.5% (me
   CHECK(ratios.back() <= 1.06);
 }
 
-TEST_CASE("The compact (fixed-point) planner's paths are as short as the fast planner's", "[core][planner][property]") {
-  auto fast = std::make_unique<TestPlanner>();
-  auto compact = std::make_unique<CompactPlanner>();
+// Compact planners keep the BFS order within a class (cdt.h), the fast one
+// interleaves it: both are CDTGSIM orders, but after 2 sweeps their fields
+// differ, so the potentials are compared converged, and the two compact
+// potentials (same order) after the paper's 2 sweeps.
+template <typename Reference, typename Compact>
+void compare_paths(bool converged) {
+  auto reference = std::make_unique<Reference>();
+  auto compact = std::make_unique<Compact>();
+  SweepBudget budget;
+  budget.until_converged = converged;
   std::vector<double> ratios;
   std::size_t identical = 0;
   for (std::uint32_t seed = 1; seed <= 200; ++seed) {
     const auto map = generated_map(seed);
-    posix::load_obstacles(*fast, map);
+    posix::load_obstacles(*reference, map);
     posix::load_obstacles(*compact, map);
     for (const auto& [start, goal] : queries(map, seed)) {
-      const PlanStatus status = fast->plan(start, goal, SweepBudget{});
+      const PlanStatus status = reference->plan(start, goal, budget);
       INFO("seed " << seed);
-      REQUIRE(compact->plan(start, goal, SweepBudget{}) == status);
-      if (status != PlanStatus::ok || fast->path_length() < 1.0) continue;
-      ratios.push_back(compact->path_length() / fast->path_length());
-      identical += compact->path().size() == fast->path().size() ? 1 : 0;
+      REQUIRE(compact->plan(start, goal, budget) == status);
+      if (status != PlanStatus::ok || reference->path_length() < 1.0) continue;
+      ratios.push_back(compact->path_length() / reference->path_length());
+      identical += compact->path().size() == reference->path().size() ? 1 : 0;
     }
   }
   REQUIRE(ratios.size() > 300);
@@ -141,6 +149,15 @@ TEST_CASE("The compact (fixed-point) planner's paths are as short as the fast pl
   CHECK(ratios[ratios.size() / 2] == Approx(1.0).margin(1e-9));
   CHECK(ratios.back() <= 1.03);
   CHECK(identical > ratios.size() * 9 / 10);
+}
+
+TEST_CASE("The compact planners' converged paths are as short as the fast planner's", "[core][planner][property]") {
+  compare_paths<TestPlanner, CompactPlanner>(true);
+  compare_paths<TestPlanner, CompactFpuPlanner>(true);
+}
+
+TEST_CASE("After 2 sweeps the paged-float and fixed-point planners' paths agree", "[core][planner][property]") {
+  compare_paths<CompactPlanner, CompactFpuPlanner>(false);
 }
 
 TEST_CASE("With ks > 0 paths keep further from obstacles than with ks = 0", "[core][planner][property]") {
@@ -202,7 +219,7 @@ TEST_CASE("Bad inputs are refused with the right status", "[core][planner]") {
 }
 
 TEMPLATE_TEST_CASE("Bounded sweeps: no local maxima, path iff reachable, and the full sweeps' values up to the bound",
-                   "[core][planner][property]", TestPlanner, CompactPlanner) {
+                   "[core][planner][property]", TestPlanner, CompactPlanner, CompactFpuPlanner) {
   auto full = std::make_unique<TestType>();
   auto bounded = std::make_unique<TestType>();
   std::size_t compared = 0, narrower = 0, same_paths = 0, class_monotone = 0;
@@ -268,7 +285,7 @@ TEMPLATE_TEST_CASE("Bounded sweeps: no local maxima, path iff reachable, and the
 }
 
 TEMPLATE_TEST_CASE("Bounded sweeps follow a moving start and keep the field when only the bound changes",
-                   "[core][planner]", TestPlanner, CompactPlanner) {
+                   "[core][planner]", TestPlanner, CompactPlanner, CompactFpuPlanner) {
   auto planner = std::make_unique<TestType>();
   const auto map = posix::random_blocks_map(50, 40, 0.15, 7);
   posix::load_obstacles(*planner, map);

@@ -13,10 +13,16 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "tests/target/data/planner_cases.h"
+#include "toolchain/firmware/firmware_config.h"
+// The paths of this core's potential (firmware_config.h); the recorded
+// run is the same for both.
+#if SAFEPATH_FIRMWARE_FPU
+#include "tests/target/data/fpu/planner_cases.h"
+#else
+#include "tests/target/data/fixed_point/planner_cases.h"
+#endif
 #include "tests/target/data/recorded_run.h"
 #include "tests/target/replay_port.h"
-#include "toolchain/firmware/firmware_config.h"
 #include "toolchain/startup/instruction_counter.h"
 #include "toolchain/startup/semihosting.h"
 

@@ -1,8 +1,10 @@
 // The microcontroller configuration: the paper's 10 m x 10 m at 0.1 m as
-// 100 x 100 cells, the compact (fixed-point) planner, a 1024-cell path
-// buffer (the follower needs only the first cells; a longer path is
+// 100 x 100 cells, a compact planner (the paged-float potential on cores
+// with a single-precision FPU, the fixed-point one elsewhere), a 1024-cell
+// path buffer (the follower needs only the first cells; a longer path is
 // followed by its prefix). The firmware image, the on-target tests and the
-// host program that records their golden data all use these types.
+// host program that records their golden data (for both potentials) all
+// use these types.
 #pragma once
 
 #include "core/planner.h"
@@ -13,8 +15,20 @@ namespace safepath::firmware {
 constexpr int kMapCells = 100;
 constexpr std::size_t kMaxPathCells = 1024;
 constexpr int kMaxSafeDistanceCells = 15;
-using FirmwarePlanner = Planner<kMapCells, kMapCells, kMaxPathCells, kMaxSafeDistanceCells, PlannerMemory::compact>;
-using FirmwareLoop = hal::FirmwareLoop<kMapCells, kMapCells, FirmwarePlanner>;
+// __ARM_FP bit 2: single-precision hardware floating point (ACLE).
+#if defined(__ARM_FP) && (__ARM_FP & 4)
+#define SAFEPATH_FIRMWARE_FPU 1
+constexpr PlannerMemory kFirmwareMemory = PlannerMemory::compact_fpu;
+#else
+#define SAFEPATH_FIRMWARE_FPU 0
+constexpr PlannerMemory kFirmwareMemory = PlannerMemory::compact;
+#endif
+template <PlannerMemory Memory>
+using FirmwarePlannerFor = Planner<kMapCells, kMapCells, kMaxPathCells, kMaxSafeDistanceCells, Memory>;
+template <PlannerMemory Memory>
+using FirmwareLoopFor = hal::FirmwareLoop<kMapCells, kMapCells, FirmwarePlannerFor<Memory>>;
+using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;
+using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 
 // The paper's S: the robot starts at cell (5, 5), facing +x.
 inline GridPose firmware_origin(const NavigatorConfig& config) {
