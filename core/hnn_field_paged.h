@@ -62,7 +62,7 @@ class PagedHnnField {
   static constexpr double kExponentRangeBits = static_cast<double>(1 << 20);
 
   PagedHnnField() {
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) page_[i] = kUnset | kUntrusted;
+    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) page_[i] = kUnset;
   }
 
   void set_params(const HnnParams& params) {
@@ -99,7 +99,7 @@ class PagedHnnField {
   void clear() {
     for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
       value_[i] = 0.0f;
-      page_[i] = kUnset | kUntrusted;
+      page_[i] = kUnset;
     }
     lowest_page_ = 0;
     highest_page_ = -1;
@@ -127,65 +127,7 @@ class PagedHnnField {
   template <bool TrackRise, typename DistSq>
   float sweep(const Index* order, std::size_t count, const std::uint8_t* flags, const DistSq* dist_sq) {
     if (count == 0) return 0.0f;
-    float max_rise = update_exact<TrackRise>(order[0], flags, dist_sq[order[0]], true, 0.0f);
-    // The page an unset cell tries first: the last one written in CDT order
-    // (the same wavefront, so usually the same page).
-    std::uint16_t recent_page = static_cast<std::uint16_t>(page_[order[0]] & kPageField);
-    constexpr std::ptrdiff_t kStride = Shape::kStride;
-    // Locals keep the tables' addresses in registers.
-    float* const values = value_;
-    std::uint16_t* const codes = page_;
-    const float* const coefficients = coefficient_;
-    const float(*const weights)[kDiagonalCount] = diagonal_weight_;
-    const float diagonal_weight = diagonal_;
-    const Index* const end = order + count;
-    for (const Index* next_cell = order + 1; next_cell != end; ++next_cell) {
-      const std::size_t i = *next_cell;
-      const std::uint8_t cell_flags = flags[i];
-      std::uint32_t code = codes[i];
-      if (code >= kUntrusted) {
-        const std::uint16_t page = (code & kUnset) ? recent_page : static_cast<std::uint16_t>(code & kPageField);
-        // While one page only was ever given since clear() (a fresh target's
-        // first pages), every set neighbour has it: no check needed.
-        if (lowest_page_ != highest_page_ && !neighbours_match(i, flags, page)) {
-          max_rise = update_untrusted<TrackRise>(i, flags, dist_sq[i], max_rise);
-          recent_page = static_cast<std::uint16_t>(codes[i] & kPageField);
-          continue;
-        }
-        // Setting an unset cell's page needs no untrusting: the check just
-        // found every neighbour on that page or unset.
-        code = page;
-        codes[i] = page;
-      }
-      recent_page = static_cast<std::uint16_t>(code);
-      const float* v = values + i;
-      // Diagonal directions 4..7: SE, NE, SW, NW (grid.h).
-      const float orthogonal = (v[1] + v[-1]) + (v[kStride] + v[-kStride]);
-      float diagonal;
-      if (cell_flags >= kAllDiagonalFlags) {
-        // The common case in open space: one multiply for the four.
-        diagonal = ((v[kStride + 1] + v[-kStride + 1]) + (v[kStride - 1] + v[-kStride - 1])) * diagonal_weight;
-      } else {
-        const float* wd = weights[cell_flags >> cell_flag::kDiagonalShift];
-        diagonal = (v[kStride + 1] * wd[0] + v[-kStride + 1] * wd[1]) + (v[kStride - 1] * wd[2] + v[-kStride - 1] * wd[3]);
-      }
-      const float updated = (orthogonal + diagonal) * coefficients[coefficient_slot(dist_sq[i])];
-      const std::uint32_t bits = bits_of(updated);
-      // Zero (no neighbour reached), outside the page's range, or a
-      // coefficient that needs the exact update (negative): one unsigned
-      // compare covers all three.
-      if (bits - kLowestBits >= kSpanBits) {
-        max_rise = update_exact<TrackRise>(i, flags, dist_sq[i], false, max_rise);
-        recent_page = static_cast<std::uint16_t>(codes[i] & kPageField);
-        continue;
-      }
-      // Same page, positive floats: the bit patterns order as the values.
-      const std::uint32_t old_bits = bits_of(values[i]);
-      if (old_bits >= bits) continue;
-      if (TrackRise) max_rise = rise_max(max_rise, old_bits == 0 ? HUGE_VALF : updated / values[i] - 1.0f);
-      values[i] = updated;
-    }
-    return max_rise;
+    return sweep_cells<TrackRise>(order, count, flags, dist_sq);
   }
 
   ExtFloat potential(std::size_t padded_index) const { return to_ext(padded_index); }
@@ -243,6 +185,78 @@ class PagedHnnField {
   // y * 2^(exponent) as a float, exponent within a page's range.
   static float in_page(ExtFloat x, std::int32_t y_exponent) {
     return float_of((bits_of(x.mantissa) & 0x007FFFFFu) | (static_cast<std::uint32_t>(y_exponent + 127) << 23));
+  }
+
+  // The sweep's loop (see the top of this file).
+  template <bool TrackRise, typename DistSq>
+  float sweep_cells(const Index* order, std::size_t count, const std::uint8_t* flags, const DistSq* dist_sq) {
+    float max_rise = update_exact<TrackRise>(order[0], flags, dist_sq[order[0]], true, 0.0f);
+    // The page an unset cell tries first: the last one written in CDT order
+    // (the same wavefront, so usually the same page).
+    std::uint16_t recent_page = static_cast<std::uint16_t>(page_[order[0]] & kPageField);
+    constexpr std::ptrdiff_t kStride = Shape::kStride;
+    // Locals keep the tables' addresses in registers.
+    float* const values = value_;
+    std::uint16_t* const codes = page_;
+    const float* const coefficients = coefficient_;
+    const float(*const weights)[kDiagonalCount] = diagonal_weight_;
+    const float diagonal_weight = diagonal_;
+    const Index* const end = order + count;
+    for (const Index* next_cell = order + 1; next_cell != end; ++next_cell) {
+      const std::size_t i = *next_cell;
+      const std::uint8_t cell_flags = flags[i];
+      std::uint32_t code = codes[i];
+      if (code >= kUnset) {  // unset, or kUntrusted
+        const std::uint16_t page = (code & kUnset) ? recent_page : static_cast<std::uint16_t>(code & kPageField);
+        // While one page only was ever given since clear() (a fresh target's
+        // first pages), every set neighbour has it: no check needed.
+        if (lowest_page_ != highest_page_ && !neighbours_match(i, flags, page)) {
+          max_rise = update_untrusted<TrackRise>(i, flags, dist_sq[i], max_rise);
+          recent_page = static_cast<std::uint16_t>(codes[i] & kPageField);
+          continue;
+        }
+        // Setting an unset cell's page needs no untrusting: the check just
+        // found every neighbour on that page or unset.
+        code = page;
+        codes[i] = page;
+      }
+      recent_page = static_cast<std::uint16_t>(code);
+      const float* v = values + i;
+      // Rows as pointers: small offsets that fit the FPU's load instruction.
+      const float* up = v - kStride;
+      const float* down = v + kStride;
+      // Diagonal directions 4..7: SE, NE, SW, NW (grid.h).
+      const float orthogonal = (v[1] + v[-1]) + (down[0] + up[0]);
+      float diagonal;
+      if (cell_flags >= kAllDiagonalFlags) {
+        // The common case in open space: one multiply for the four.
+        diagonal = ((down[1] + up[1]) + (down[-1] + up[-1])) * diagonal_weight;
+      } else {
+        const float* wd = weights[cell_flags >> cell_flag::kDiagonalShift];
+        diagonal = (down[1] * wd[0] + up[1] * wd[1]) + (down[-1] * wd[2] + up[-1] * wd[3]);
+      }
+      const float updated = (orthogonal + diagonal) * coefficients[coefficient_slot(dist_sq[i])];
+      const std::uint32_t bits = bits_of(updated);
+      // Zero (no neighbour reached), outside the page's range, or a
+      // coefficient that needs the exact update (negative): one unsigned
+      // compare covers all three.
+      if (bits - kLowestBits >= kSpanBits) {
+        if (bits - 1u < kLowestBits - 1u) {
+          // Non-zero and below this page: the next page holds it exactly.
+          max_rise = move_down<TrackRise>(i, updated, code, max_rise);
+        } else {
+          max_rise = update_exact<TrackRise>(i, flags, dist_sq[i], false, max_rise);
+        }
+        recent_page = static_cast<std::uint16_t>(codes[i] & kPageField);
+        continue;
+      }
+      // Same page, positive floats: the bit patterns order as the values.
+      const std::uint32_t old_bits = bits_of(values[i]);
+      if (old_bits >= bits) continue;
+      if (TrackRise) max_rise = rise_max(max_rise, old_bits == 0 ? HUGE_VALF : updated / values[i] - 1.0f);
+      values[i] = updated;
+    }
+    return max_rise;
   }
 
   ExtFloat to_ext(std::size_t i) const {
@@ -390,15 +404,32 @@ class PagedHnnField {
     return max_rise;
   }
 
-  // Rule (a): a page set or changed without the check untrusts the cell
-  // and its neighbours.
-  void repage(std::size_t i, std::int32_t page) {
+  // A fast result below the page's range (a normal float: the neighbours
+  // it read hold at least 2^-100 and the coefficient at least 2^-16) goes
+  // to the next page, scaled by 2^192 exactly, when it beats the old value.
+  template <bool TrackRise>
+  float move_down(std::size_t i, float updated, std::uint32_t code, float max_rise) {
+    const float old = value_[i];
+    if (!(updated > old)) return max_rise;  // same page: compare as they are
+    if (TrackRise) max_rise = rise_max(max_rise, old == 0.0f ? HUGE_VALF : updated / old - 1.0f);
+    value_[i] = updated * 0x1p+96f * 0x1p+96f;
+    repage(i, page_of(static_cast<std::uint16_t>(code)) + 1);
+    return max_rise;
+  }
+
+  void note_page(std::int32_t page) {
     if (highest_page_ < lowest_page_) {
       lowest_page_ = highest_page_ = page;
     } else {
       lowest_page_ = page < lowest_page_ ? page : lowest_page_;
       highest_page_ = page > highest_page_ ? page : highest_page_;
     }
+  }
+
+  // Rule (a): a page set or changed without the check untrusts the cell
+  // and its neighbours.
+  void repage(std::size_t i, std::int32_t page) {
+    note_page(page);
     page_[i] = static_cast<std::uint16_t>(code_of(page) | kUntrusted);
     for (int k = 0; k < kNeighbourCount; ++k) {
       const std::size_t j = neighbour(i, k);
