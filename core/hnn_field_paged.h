@@ -159,6 +159,7 @@ class PagedHnnField {
   static constexpr std::int32_t kTopExponent = 122;      // y < 2^123: 8 terms stay finite
   static constexpr std::uint32_t kLowestBits = static_cast<std::uint32_t>(127 + kLowestExponent) << 23;
   static constexpr std::uint32_t kSpanBits = static_cast<std::uint32_t>(kTopExponent + 1 - kLowestExponent) << 23;
+  static constexpr std::uint32_t kTopBits = static_cast<std::uint32_t>(127 + kTopExponent + 1) << 23;  // 2^123
   // Fast results stay normal with coefficients from here up (2^-100 times
   // a diagonal weight times this is far above 2^-126 for any usual b).
   static constexpr double kFastCoefficientLog2 = -16.0;
@@ -332,28 +333,39 @@ class PagedHnnField {
     // below 2^-126, against at least 2^-100 times a weight on `lowest`.
     const float sum = same + next * 0x1p-96f * 0x1p-96f;
     const float updated = sum * coefficient_[coefficient_slot(sq)];  // in page `lowest`
+    const std::uint32_t updated_bits = bits_of(updated);
+    if (updated_bits - 1u >= kTopBits) return update_exact<TrackRise>(i, flags, sq, false, max_rise);  // 0 or too large
+    // The page: `lowest` when the value fits it, else the next one (where
+    // it fits: it is below 2^-100 on `lowest`). A cell already on the next
+    // page stays there while the value fits it (fewer seams move).
     const std::uint16_t old_code = page_[i];
-    // Stay on the cell's page when it holds the value (no seam moves);
-    // an unset cell takes `lowest`.
+    const bool set = !(old_code & kUnset);
     std::int32_t page = static_cast<std::int32_t>(lowest) - kPageBias;
     float y = updated;
-    // An unset cell whose value lies below `lowest`'s range takes the next
-    // page, as a set one on it does.
-    const bool below = bits_of(updated) < kLowestBits;
-    if ((old_code & kUnset) ? below : (old_code & kPageMask) == lowest + 1u) {
-      y = updated * 0x1p+96f * 0x1p+96f;  // into page lowest + 1: exact, a power of two
+    const float on_next = updated * 0x1p+96f * 0x1p+96f;  // exact, a power of two
+    const bool fits_next = bits_of(on_next) < kTopBits;
+    if (updated_bits < kLowestBits || (set && (old_code & kPageMask) == lowest + 1u && fits_next)) {
+      y = on_next;
       page += 1;
     }
     const std::uint32_t bits = bits_of(y);
-    if (bits - kLowestBits >= kSpanBits) return update_exact<TrackRise>(i, flags, sq, false, max_rise);
-    if (!(old_code & kUnset) && page_of(old_code) != page) {
-      return update_exact<TrackRise>(i, flags, sq, false, max_rise);
+    if (set && page_of(old_code) == page) {
+      // Same page: the bit patterns order as the values.
+      const std::uint32_t old_bits = bits_of(value_[i]);
+      if (old_bits >= bits) return max_rise;
+      if (TrackRise) max_rise = rise_max(max_rise, old_bits == 0 ? HUGE_VALF : y / value_[i] - 1.0f);
+      value_[i] = y;
+      return max_rise;
     }
-    const std::uint32_t old_bits = (old_code & kUnset) ? 0u : bits_of(value_[i]);
-    if (old_bits >= bits) return max_rise;
-    if (TrackRise) max_rise = rise_max(max_rise, old_bits == 0 ? HUGE_VALF : y / value_[i] - 1.0f);
+    // A new page for this cell (its old one, if any, is not where its
+    // neighbours are): compare in extended range, then move.
+    const ExtFloat old = to_ext(i);
+    ExtFloat candidate = ExtFloat::from_float(y);
+    candidate.exponent -= kPageBits * page + offset_;
+    if (!ext_less(old, candidate)) return max_rise;
+    if (TrackRise) max_rise = rise_max(max_rise, rise(old, candidate));
     value_[i] = y;
-    if (old_code & kUnset) repage(i, page);
+    repage(i, page);
     return max_rise;
   }
 
