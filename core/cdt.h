@@ -11,6 +11,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 
 #include "core/grid.h"
 
@@ -45,10 +46,18 @@ class ConstrainedDistance {
   std::size_t compute(std::uint8_t* flags, Index target, std::size_t columns = Shape::kStride,
                       std::size_t rows = H + 2, Index start = Shape::kNoIndex,
                       std::uint32_t classes_beyond_start = kWholeMap) {
-    constexpr std::uint8_t kNotReached = static_cast<std::uint8_t>(~cell_flag::kReached);
+    // Four flag bytes at a time (the row pass runs over every cell).
+    constexpr std::uint32_t kNotReachedWord = ~(0x01010101u * cell_flag::kReached);
     for (std::size_t y = 0; y < rows; ++y) {
-      std::uint8_t* __restrict row = flags + y * static_cast<std::size_t>(Shape::kStride);
-      for (std::size_t x = 0; x < columns; ++x) row[x] = static_cast<std::uint8_t>(row[x] & kNotReached);
+      std::uint8_t* row = flags + y * static_cast<std::size_t>(Shape::kStride);
+      std::size_t x = 0;
+      for (; x + 4 <= columns; x += 4) {
+        std::uint32_t word;
+        std::memcpy(&word, row + x, sizeof word);
+        word &= kNotReachedWord;
+        std::memcpy(row + x, &word, sizeof word);
+      }
+      for (; x < columns; ++x) row[x] = static_cast<std::uint8_t>(row[x] & ~cell_flag::kReached);
     }
     order_count_ = 0;
     bounded_ = false;
@@ -85,18 +94,22 @@ class ConstrainedDistance {
           break;
         }
       }
-      const std::size_t cell = order_[head];
-      // The four orthogonal neighbours, unrolled: constant offsets keep the
-      // loop to a few instructions per neighbour on small cores.
-      const auto visit = [flags, this, &count](std::size_t neighbour) {
-        if (flags[neighbour] & kClosed) return;
-        flags[neighbour] = static_cast<std::uint8_t>(flags[neighbour] | cell_flag::kReached);
-        order_[count++] = static_cast<Index>(neighbour);
+      // The four orthogonal neighbours, unrolled, through a pointer to the
+      // cell's flags: constant offsets and a moving tail keep it to a few
+      // instructions per neighbour on small cores.
+      std::uint8_t* const here = flags + order_[head];
+      Index* tail = order_ + count;
+      const auto visit = [flags, here, &tail](std::ptrdiff_t offset) {
+        std::uint8_t& f = here[offset];
+        if (f & kClosed) return;
+        f = static_cast<std::uint8_t>(f | cell_flag::kReached);
+        *tail++ = static_cast<Index>(&f - flags);
       };
-      visit(cell + 1);
-      visit(cell - 1);
-      visit(cell + kStride);
-      visit(cell - kStride);
+      visit(1);
+      visit(-1);
+      visit(static_cast<std::ptrdiff_t>(kStride));
+      visit(-static_cast<std::ptrdiff_t>(kStride));
+      count = static_cast<std::size_t>(tail - order_);
     }
     order_count_ = count;
     return order_count_;
