@@ -56,9 +56,9 @@ set_tests_properties(heap_ban_link_fails PROPERTIES TIMEOUT 120 LABELS target)
 # The budgets table (toolchain/size_report.cmake): `cmake --build --preset
 # <preset> --target size-report` prints it, the firmware_budgets test fails
 # when RAM (or, on the M4F, flash) is over, or the worst tick passes its
-# regression ceiling. The tick budget is reported on every run and fails
-# the test only with SAFEPATH_ENFORCE_TICK_BUDGET=ON: the worst tick is not
-# yet within it (README, "Budgets").
+# regression ceiling, or its budget where SAFEPATH_ENFORCE_TICK_BUDGET is
+# ON (the M4F's toolchain file sets it: the budget is met there; the M0+'s
+# is reported only, README, "Budgets").
 option(SAFEPATH_ENFORCE_TICK_BUDGET "fail firmware_budgets when the worst navigator tick is over budget" OFF)
 string(REPLACE ";" " " _emulator "${CMAKE_CROSSCOMPILING_EMULATOR}")
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/size_report_config.cmake CONTENT

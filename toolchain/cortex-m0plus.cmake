@@ -11,8 +11,9 @@ set(SAFEPATH_BOARD mps2)
 set(SAFEPATH_CLOCK_MHZ 48)
 set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 4800000)
-# Regression ceiling, enforced: the worst tick measured when the budget
-# above was not yet met (2026-12-15) plus about 7%. QEMU's instruction
+# Not met (5,525,960 on 2026-12-15): reported, not enforced. The regression
+# ceiling, enforced, is that worst tick plus about 7%; QEMU's instruction
 # counts are exact, so any growth past it is a real regression.
+set(SAFEPATH_ENFORCE_TICK_BUDGET OFF CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
 set(SAFEPATH_TICK_CEILING 5900000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

@@ -8,8 +8,8 @@ set(SAFEPATH_BOARD mps2)
 set(SAFEPATH_CLOCK_MHZ 168)
 set(SAFEPATH_ENFORCE_FLASH ON)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 2000000)
-# Regression ceiling, enforced: the worst tick measured when the budget
-# above was not yet met (2026-12-15) plus about 7%. QEMU's instruction
-# counts are exact, so any growth past it is a real regression.
-set(SAFEPATH_TICK_CEILING 3700000)
+# Met since the paged-float potential (1,928,240 on 2026-12-15), so
+# enforced; the regression ceiling is then the budget itself.
+set(SAFEPATH_ENFORCE_TICK_BUDGET ON CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
+set(SAFEPATH_TICK_CEILING 2000000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)
