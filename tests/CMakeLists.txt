@@ -5,6 +5,7 @@ add_executable(safepath_tests
   core/test_cdt.cpp
   core/test_hnn_params.cpp
   core/test_hnn_field.cpp
+  core/test_hnn_field_paged.cpp
   core/test_planner_properties.cpp
   core/test_movingai.cpp
   core/test_online.cpp
