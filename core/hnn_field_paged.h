@@ -210,8 +210,10 @@ class PagedHnnField {
       if (code >= kUnset) {  // unset, or kUntrusted
         const std::uint16_t page = (code & kUnset) ? recent_page : static_cast<std::uint16_t>(code & kPageField);
         // While one page only was ever given since clear() (a fresh target's
-        // first pages), every set neighbour has it: no check needed.
-        if (lowest_page_ != highest_page_ && !neighbours_match(i, flags, page)) {
+        // first pages), every set neighbour has it: no check needed. An
+        // unset `page` (the last cell written stayed unset, which a
+        // reachable cell cannot) passes the check only with no neighbour set.
+        if ((lowest_page_ != highest_page_ || (page & kUnset)) && !neighbours_match(i, flags, page)) {
           max_rise = update_untrusted<TrackRise>(i, flags, dist_sq[i], max_rise);
           recent_page = static_cast<std::uint16_t>(codes[i] & kPageField);
           continue;
