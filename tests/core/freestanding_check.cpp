@@ -67,12 +67,16 @@ int safepath_freestanding_navigator_check() {
 #include "toolchain/firmware/firmware_config.h"
 
 namespace {
-// The firmware's own configuration (compact, fixed-point planner).
+// The firmware's own configurations (compact planners, fixed-point and
+// paged-float potentials).
 safepath::Planner<24, 24, 64, 15, safepath::PlannerMemory::compact> g_compact_planner;
+safepath::Planner<24, 24, 64, 15, safepath::PlannerMemory::compact_fpu> g_compact_fpu_planner;
 safepath::GridExplorer<24, 24> g_explorer;
 }  // namespace
 
 int safepath_freestanding_compact_check() {
   const auto status = g_compact_planner.plan({1, 1}, {20, 20}, safepath::SweepBudget{});
-  return static_cast<int>(status) + static_cast<int>(sizeof(safepath::firmware::FirmwarePlanner) > 0);
+  const auto fpu_status = g_compact_fpu_planner.plan({1, 1}, {20, 20}, safepath::SweepBudget{});
+  return static_cast<int>(status) + static_cast<int>(fpu_status) +
+         static_cast<int>(sizeof(safepath::firmware::FirmwarePlanner) > 0);
 }
