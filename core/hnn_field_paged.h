@@ -18,23 +18,27 @@
 // diagonals only when legal) has its page or is unset. Trusted cells take
 // the fast update; an untrusted one first re-checks that (with its own
 // page, or for an unset cell the page last written) and then takes the
-// fast update too. Cells on a page seam (neighbours on two consecutive
-// pages) take the seam update, which scales the further page by
-// 2^-kPageBits; results outside the page's range, wider spans and the
-// target take the exact update (ExtFloat). The invariant holds because
-// (a) an update that changes a set page, or sets one without the check,
-// untrusts the cell's 8 neighbours, (b) trust is only set after the check,
-// and (c) the planner calls map_changed() for cells whose blocked state or
-// diagonal legality changed. Pages are kept across resets: the next
-// decision's values are close, so the same pages fit them.
+// fast update too. A fast result below its page moves to the next page
+// (scaled by 2^192, exactly). Cells on a page seam (neighbours on two
+// consecutive pages) take the seam update, which scales the further page
+// into the nearer one and may move the cell to its neighbours' page; the
+// target, results above a page, wider spans and tiny coefficients take the
+// exact update (ExtFloat). The invariant holds because (a) an update that
+// changes a set page, or sets one without the check, untrusts the cell's
+// 8 neighbours, (b) trust is only set after the check, and (c) the planner
+// calls map_changed() for cells whose blocked state or diagonal legality
+// changed. Pages are kept across resets (the next decision's values are
+// close, so the same pages fit them) and forgotten by clear(), which the
+// planner calls for a new target or map size.
 //
 // Rounding is to nearest (float), about 1e-6 relative per update at most,
 // which the margin b <= 1 - 1e-4 from check_params absorbs as in HnnField;
-// the seam update also drops what falls below 2^-126 in the smaller page,
+// the seam update also drops what falls below 2^-126 in the nearer page,
 // about 2^-25 of its largest term at most with the default b (an
-// underestimate, which cannot break the ascent). A cell keeps max(old, new), so values never fall and after every
-// complete sweep each reached non-target cell has a neighbour whose
-// contribution strictly exceeds its x (no local maxima).
+// underestimate, which cannot break the ascent). A cell keeps max(old,
+// new), so values never fall and after every complete sweep each reached
+// non-target cell has a neighbour whose contribution strictly exceeds its
+// x (no local maxima).
 #pragma once
 
 #include <cmath>
@@ -57,8 +61,9 @@ class PagedHnnField {
   static constexpr std::size_t kCoefficientCount = kSafetyCount > 256 ? kSafetyCount : 256;
   // Binary orders of x one page spans.
   static constexpr std::int32_t kPageBits = 192;
-  // Pages are 14 bits: |log2 x| stays below 8191 pages * 192 bits
-  // (check_params bounds the decay over a whole-grid path by this).
+  // Pages are 14 bits (-8192 to 8191): x falls at most this many binary
+  // orders below the target (check_params bounds the decay over a
+  // whole-grid path by it), 5462 pages from page 0.
   static constexpr double kExponentRangeBits = static_cast<double>(1 << 20);
 
   PagedHnnField() {
@@ -188,7 +193,8 @@ class PagedHnnField {
     return float_of((bits_of(x.mantissa) & 0x007FFFFFu) | (static_cast<std::uint32_t>(y_exponent + 127) << 23));
   }
 
-  // The sweep's loop (see the top of this file).
+  // The sweep's loop (see the top of this file). A separate function: with
+  // GCC 12 on the M4 the worst tick measured 9k instructions fewer so.
   template <bool TrackRise, typename DistSq>
   float sweep_cells(const Index* order, std::size_t count, const std::uint8_t* flags, const DistSq* dist_sq) {
     float max_rise = update_exact<TrackRise>(order[0], flags, dist_sq[order[0]], true, 0.0f);
