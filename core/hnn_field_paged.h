@@ -66,9 +66,7 @@ class PagedHnnField {
   // whole-grid path by it), 5462 pages from page 0.
   static constexpr double kExponentRangeBits = static_cast<double>(1 << 20);
 
-  PagedHnnField() {
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) page_[i] = kUnset;
-  }
+  PagedHnnField() { clear(); }
 
   void set_params(const HnnParams& params) {
     const double log2_b = std::log2(params.decay());
@@ -142,13 +140,6 @@ class PagedHnnField {
     return ext_multiply(x, ExtFloat::from_float(diagonal_));
   }
 
-  // Cells that will re-check trust at their next update (for tests).
-  std::size_t untrusted_count() const {
-    std::size_t count = 0;
-    for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) count += (page_[i] & kUntrusted) ? 1u : 0u;
-    return count;
-  }
-
  private:
   static constexpr int kDiagonalCount = 4;
   static constexpr int kDiagonalMaskCount = 16;
@@ -188,6 +179,10 @@ class PagedHnnField {
   static bool diagonal_legal(std::uint8_t cell_flags, int direction) {
     return (cell_flags & cell_flag::diagonal_bit(direction)) != 0;
   }
+  // y on the next page (x * 2^192 there): exact, a power of two in two
+  // representable steps; and back.
+  static float onto_next_page(float y) { return y * 0x1p+96f * 0x1p+96f; }
+  static float from_next_page(float y) { return y * 0x1p-96f * 0x1p-96f; }
   // y * 2^(exponent) as a float, exponent within a page's range.
   static float in_page(ExtFloat x, std::int32_t y_exponent) {
     return float_of((bits_of(x.mantissa) & 0x007FFFFFu) | (static_cast<std::uint32_t>(y_exponent + 127) << 23));
@@ -317,8 +312,8 @@ class PagedHnnField {
       lowest = page < lowest ? page : lowest;
       highest = page > highest ? page : highest;
     }
-    const std::uint32_t coefficient_bits = bits_of(coefficient_[coefficient_slot(sq)]);
-    if (highest - lowest > 1u || (coefficient_bits >> 31) != 0) {
+    const float coefficient = coefficient_[coefficient_slot(sq)];
+    if (highest - lowest > 1u || (bits_of(coefficient) >> 31) != 0) {
       return update_exact<TrackRise>(i, flags, sq, false, max_rise);
     }
     if (lowest > kPageMask) return max_rise;  // no neighbour reached yet
@@ -337,10 +332,10 @@ class PagedHnnField {
         same += term;
       }
     }
-    // 2^-192 in two representable steps; what falls below float range is
-    // below 2^-126, against at least 2^-100 times a weight on `lowest`.
-    const float sum = same + next * 0x1p-96f * 0x1p-96f;
-    const float updated = sum * coefficient_[coefficient_slot(sq)];  // in page `lowest`
+    // What falls below float range is below 2^-126, against at least
+    // 2^-100 times a weight on `lowest`.
+    const float sum = same + from_next_page(next);
+    const float updated = sum * coefficient;  // in page `lowest`
     const std::uint32_t updated_bits = bits_of(updated);
     if (updated_bits - 1u >= kTopBits) return update_exact<TrackRise>(i, flags, sq, false, max_rise);  // 0 or too large
     // The page: `lowest` when the value fits it, else the next one (where
@@ -350,7 +345,7 @@ class PagedHnnField {
     const bool set = !(old_code & kUnset);
     std::int32_t page = static_cast<std::int32_t>(lowest) - kPageBias;
     float y = updated;
-    const float on_next = updated * 0x1p+96f * 0x1p+96f;  // exact, a power of two
+    const float on_next = onto_next_page(updated);
     const bool fits_next = bits_of(on_next) < kTopBits;
     if (updated_bits < kLowestBits || (set && (old_code & kPageMask) == lowest + 1u && fits_next)) {
       y = on_next;
@@ -432,7 +427,7 @@ class PagedHnnField {
     const float old = value_[i];
     if (!(updated > old)) return max_rise;  // same page: compare as they are
     if (TrackRise) max_rise = rise_max(max_rise, old == 0.0f ? HUGE_VALF : updated / old - 1.0f);
-    value_[i] = updated * 0x1p+96f * 0x1p+96f;
+    value_[i] = onto_next_page(updated);
     repage(i, page_of(static_cast<std::uint16_t>(code)) + 1);
     return max_rise;
   }
@@ -472,7 +467,7 @@ class PagedHnnField {
   }
 
   float value_[Shape::kPaddedCells] = {};
-  std::uint16_t page_[Shape::kPaddedCells] = {};  // codes, set in the constructor
+  std::uint16_t page_[Shape::kPaddedCells] = {};  // codes, all unset by the constructor
   float coefficient_[kCoefficientCount] = {};
   ExtFloat coefficient_exact_[kCoefficientCount] = {};
   float diagonal_weight_[kDiagonalMaskCount][kDiagonalCount] = {};

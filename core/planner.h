@@ -291,12 +291,12 @@ class Planner {
       order_bound_ = classes_beyond_start;
       order_stale_ = false;
     }
-    if (field_cleared_) {
-      field_.clear();
-    } else if (field_stale_) {
-      field_.reset(static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()));
-    }
-    if (field_stale_ || field_cleared_) {
+    if (field_stale_) {
+      if (field_cleared_) {
+        field_.clear();
+      } else {
+        field_.reset(static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()));
+      }
       field_sweeps_ = 0;
       field_stale_ = false;
       field_cleared_ = false;
@@ -502,7 +502,7 @@ class Planner {
   bool order_stale_ = true;
   std::uint32_t order_bound_ = SweepBudget::kWholeMap;  // classes_beyond_start of the current order
   bool field_stale_ = true;
-  bool field_cleared_ = false;
+  bool field_cleared_ = false;  // with field_stale_: clear() rather than reset()
   bool ascent_failed_ = false;
 };
 

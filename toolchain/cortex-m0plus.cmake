@@ -11,7 +11,7 @@ set(SAFEPATH_BOARD mps2)
 set(SAFEPATH_CLOCK_MHZ 48)
 set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 4800000)
-# Not met (5,525,960 on 2026-12-15): reported, not enforced. The regression
+# Not met (5,515,560 on 2026-12-15): reported, not enforced. The regression
 # ceiling, enforced, is that worst tick plus about 7%; QEMU's instruction
 # counts are exact, so any growth past it is a real regression.
 set(SAFEPATH_ENFORCE_TICK_BUDGET OFF CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
