@@ -32,7 +32,9 @@ class FirmwareLoop {
   using NavigatorType = Navigator<W, H, PlannerT>;
   static_assert(NavigatorType::kMaxReadingsPerTick <= 32, "FirmwareTick holds 32 readings");
 
-  FirmwareLoop(SerialPort& port, const p2os::RobotParams& robot = p2os::kP2dx) : client_(port, robot), robot_(robot) {}
+  FirmwareLoop(SerialPort& port, const p2os::RobotParams& robot = p2os::kP2dx,
+               p2os::RobotMatch match = p2os::RobotMatch::same_subclass)
+      : client_(port, robot, match), robot_(robot) {}
 
   ParamCheck configure(const NavigatorConfig& config) { return navigator_.configure(config); }
   void start(std::uint64_t now_us, const GridPose& origin) {
@@ -52,6 +54,8 @@ class FirmwareLoop {
     (void)client_.take_readings(result.readings, NavigatorType::kMaxReadingsPerTick, result.reading_count);
     NavigatorInput in;
     in.now_us = now_us;
+    // Only a connected client drives: link_lost and recovering send stops
+    // of their own, and the navigator commands nothing until it is back.
     in.link_up = client_.link_state() == p2os::LinkState::connected;
     in.drive = client_.state();
     in.readings = result.readings;

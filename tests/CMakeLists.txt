@@ -14,6 +14,7 @@ add_executable(safepath_tests
   hal/test_p2os_packet.cpp
   hal/test_p2os_client.cpp
   port_posix/test_robot_sim.cpp
+  port_posix/test_aria_motion_replay.cpp
   port_posix/test_closed_loop.cpp
   core/test_occupancy_grid.cpp
   core/test_follower.cpp

@@ -1,9 +1,21 @@
 // A portable, allocation-free P2OS client: the robot's sonar and drive over
 // any serial port. Call tick() from the control loop (every 100 ms or more
 // often): it reads and parses bytes, runs the SYNC0/1/2 handshake with
-// time-outs and retries, opens the robot, enables the motors and sonar,
-// keeps the link alive and watches it.
-// Facts: shared/research/p2os-protocol.md, sections 2-9.
+// time-outs, retries and back-off, opens the robot, enables the motors and
+// sonar, keeps the link alive and watches it.
+//
+// Safety contract (README, "The P2OS link"):
+// - No valid SIP for kLinkTimeoutUs: link_lost. The client sends E_STOP,
+//   VEL 0 and RVEL 0 at once and repeats them every kKeepAliveUs while the
+//   link is down; it never sends a motion command or a bare PULSE then (a
+//   PULSE would keep a moving robot's 2 s watchdog from stopping it).
+// - SIPs again, or an implausible odometry step: recovering. Stops are
+//   repeated until a SIP shows the wheels standing; only then connected,
+//   with a zero command until the caller commands again.
+// - link_lost for kReconnectAfterUs, or the port closed: a new handshake
+//   (each SYNC0 preceded by E_STOP), rounds of kMaxAttempts with back-off.
+// - A robot whose SYNC2 subclass is not this client's parameter set is
+//   refused (CLOSE, never driven) unless the caller accepts any robot.
 #pragma once
 
 #include <cmath>
@@ -22,10 +34,12 @@ namespace safepath::hal::p2os {
 
 enum class LinkState : unsigned char {
   disconnected,  // not started, or closed
-  syncing,       // SYNC0/1/2 handshake in progress
+  syncing,       // SYNC0/1/2 handshake in progress (or waiting out a back-off)
   opening,       // OPEN sent, waiting for the first SIP
-  connected,     // SIPs arriving
-  link_lost,     // no SIP for kLinkTimeoutUs; stop is commanded when they return
+  connected,     // SIPs arriving, the robot is driven
+  link_lost,     // no SIP for kLinkTimeoutUs: stops repeated, reconnect later
+  recovering,    // SIPs back (or odometry implausible): stops until the robot stands
+  refused,       // wrong robot type or odometry that keeps jumping: never driven
 };
 
 constexpr const char* to_string(LinkState s) {
@@ -35,25 +49,49 @@ constexpr const char* to_string(LinkState s) {
     case LinkState::opening: return "opening";
     case LinkState::connected: return "connected";
     case LinkState::link_lost: return "link_lost";
+    case LinkState::recovering: return "recovering";
+    case LinkState::refused: return "refused";
   }
   return "unknown";
 }
 
+enum class Refusal : unsigned char { none, unknown_robot, odometry_implausible };
+
+constexpr const char* to_string(Refusal r) {
+  switch (r) {
+    case Refusal::none: return "none";
+    case Refusal::unknown_robot: return "the robot's SYNC2 subclass does not match the robot parameters";
+    case Refusal::odometry_implausible: return "odometry jumped implausibly too often";
+  }
+  return "unknown";
+}
+
+// Which robots the client drives.
+enum class RobotMatch : unsigned char {
+  same_subclass,  // only a robot whose SYNC2 subclass is the parameters' own
+  any,            // the user named the parameters: drive whatever answers
+};
+
 class P2osClient final : public Sonar, public Drive {
  public:
-  static constexpr std::uint64_t kReplyTimeoutUs = 1000000;  // per SYNC step, as ARIA
-  static constexpr std::uint64_t kLinkTimeoutUs = 500000;    // no SIP this long: link lost
-  static constexpr std::uint64_t kKeepAliveUs = 400000;      // resend commands or PULSE (robot watchdog: 2 s)
+  static constexpr std::uint64_t kReplyTimeoutUs = 1000000;    // per SYNC step, as ARIA
+  static constexpr std::uint64_t kLinkTimeoutUs = 400000;      // no SIP this long: link lost (4 SIP periods)
+  static constexpr std::uint64_t kKeepAliveUs = 400000;        // resend commands (robot watchdog: 2 s)
+  static constexpr std::uint64_t kReconnectAfterUs = 2000000;  // link_lost this long: handshake again
+  static constexpr std::uint64_t kFirstBackoffUs = 1000000;    // pause after a failed handshake round
+  static constexpr std::uint64_t kMaxBackoffUs = 8000000;
+  static constexpr std::int16_t kStandingMmS = 10;             // both wheels at most this: standing
+  static constexpr std::uint32_t kMaxOdometryFaults = 5;       // per connection, then refused
   static constexpr std::size_t kReadingCapacity = 64;
 
-  P2osClient(SerialPort& port, const RobotParams& params) : port_(port), params_(params) {}
+  P2osClient(SerialPort& port, const RobotParams& params, RobotMatch match = RobotMatch::same_subclass)
+      : port_(port), params_(params), match_(match) {}
 
   // Starts (or restarts) the handshake.
   void connect(std::uint64_t now_us) {
-    state_ = LinkState::syncing;
-    sync_step_ = 0;
-    attempts_ = 0;
-    send_sync(now_us);
+    refusal_ = Refusal::none;
+    backoff_us_ = kFirstBackoffUs;
+    start_handshake(now_us);
   }
   // ENABLE 0 then CLOSE, as ARIA disconnects.
   void close(std::uint64_t now_us) {
@@ -68,20 +106,33 @@ class P2osClient final : public Sonar, public Drive {
     now_us_ = now_us;
     receive(now_us);
     switch (state_) {
-      case LinkState::disconnected: break;
+      case LinkState::disconnected:
+      case LinkState::refused:
+        break;
       case LinkState::syncing:
       case LinkState::opening:
-        if (now_us > step_deadline_us_) retry(now_us);
+        if (now_us >= step_deadline_us_) retry(now_us);
         break;
       case LinkState::connected:
-        if (now_us > last_sip_us_ + kLinkTimeoutUs) {
-          state_ = LinkState::link_lost;
-          ++link_losses_;
+        if (sip_overdue(now_us)) {
+          lose_link(now_us);
+        } else {
+          send_motion(now_us);
         }
-        send_motion(now_us);
+        break;
+      case LinkState::recovering:
+        if (sip_overdue(now_us)) {
+          lose_link(now_us);
+        } else if (now_us >= last_stop_us_ + kKeepAliveUs) {
+          send_stop(now_us);
+        }
         break;
       case LinkState::link_lost:
-        if (now_us > last_sent_us_ + kKeepAliveUs) send_bare(command::kPulse, now_us);
+        if (port_closed_ || now_us >= lost_since_us_ + kReconnectAfterUs) {
+          start_handshake(now_us);
+        } else if (now_us >= last_stop_us_ + kKeepAliveUs) {
+          send_stop(now_us);
+        }
         break;
     }
   }
@@ -90,7 +141,14 @@ class P2osClient final : public Sonar, public Drive {
   std::uint32_t link_losses() const { return link_losses_; }
   std::uint32_t handshake_failures() const { return handshake_failures_; }
   std::uint32_t bad_packets() const { return parser_.bad_checksums() + parser_.bad_counts(); }
+  std::uint32_t odometry_faults() const { return odometry_faults_total_; }
+  std::uint32_t handshake_rounds() const { return handshake_rounds_; }
+  bool ever_connected() const { return ever_connected_; }
+  Refusal refusal() const { return refusal_; }
   const char* robot_subclass() const { return subclass_; }
+  const RobotParams& params() const { return params_; }
+  // Time of the last valid SIP (0 before the first).
+  std::uint64_t last_sip_us() const { return last_sip_us_; }
 
   // Resets the robot's odometry to (0, 0, 0) (SETO); our pose follows.
   void reset_odometry(std::uint64_t now_us) {
@@ -149,11 +207,14 @@ class P2osClient final : public Sonar, public Drive {
  private:
   static constexpr std::uint32_t kMaxAttempts = 10;
 
+  bool sip_overdue(std::uint64_t now_us) const { return port_closed_ || now_us >= last_sip_us_ + kLinkTimeoutUs; }
+
   void receive(std::uint64_t now_us) {
     std::uint8_t buffer[256];
     // Bounded: at most 8 reads of 256 bytes per tick (far more than 100 ms at 115200 baud).
     for (int reads = 0; reads < 8; ++reads) {
       const SerialResult r = port_.read(buffer, sizeof buffer);
+      if (r.status != SerialStatus::ok) port_closed_ = true;  // a new connection needs a new handshake
       if (r.status != SerialStatus::ok || r.bytes == 0) return;
       for (std::size_t i = 0; i < r.bytes; ++i) {
         if (parser_.feed(buffer[i], now_us) == PacketParser::Result::packet) handle(parser_.packet(), now_us);
@@ -163,15 +224,25 @@ class P2osClient final : public Sonar, public Drive {
 
   void handle(const Packet& p, std::uint64_t now_us) {
     const bool is_sip = p.type == packet_type::kSipStopped || p.type == packet_type::kSipMoving;
+    if (state_ == LinkState::refused || state_ == LinkState::disconnected) return;
     if (state_ == LinkState::syncing) {
-      if (is_sip) {  // the robot is still open from an earlier client: close it, start over
+      if (sync_step_ < 0) return;  // waiting out a back-off
+      if (is_sip) {  // the robot is still open from an earlier client (or from us): close it, start over
         send_int(command::kClose, 1, now_us);
         sync_step_ = 0;
         step_deadline_us_ = now_us + 200000;
         return;
       }
       if (p.type != sync_step_) return;  // not the echo we wait for
-      if (sync_step_ == 2) read_identity(p);
+      if (sync_step_ == 2) {
+        read_identity(p);
+        if (match_ == RobotMatch::same_subclass && !same_subclass(subclass_, params_.subclass)) {
+          send_int(command::kClose, 1, now_us);
+          state_ = LinkState::refused;
+          refusal_ = Refusal::unknown_robot;
+          return;
+        }
+      }
       ++sync_step_;
       if (sync_step_ <= 2) {
         send_sync(now_us);
@@ -185,26 +256,86 @@ class P2osClient final : public Sonar, public Drive {
     if (!is_sip) return;  // CONFIG, ENCODER, unknown: not used
     Sip sip;
     if (!decode_sip(p, sip)) return;
+    const std::uint64_t since_last_us = last_sip_us_ == 0 || now_us < last_sip_us_ ? 0 : now_us - last_sip_us_;
     last_sip_us_ = now_us;
+    const bool standing = sip.left_mm_s <= kStandingMmS && sip.left_mm_s >= -kStandingMmS &&
+                          sip.right_mm_s <= kStandingMmS && sip.right_mm_s >= -kStandingMmS;
     if (state_ == LinkState::opening) {
       send_int(command::kEnable, 1, now_us);
       send_int(command::kSonar, 1, now_us);
       state_ = LinkState::connected;
+      ever_connected_ = true;
+      odometry_faults_ = 0;
+      backoff_us_ = kFirstBackoffUs;
       wanted_translation_ = wanted_rotation_ = 0;
     } else if (state_ == LinkState::link_lost) {
-      state_ = LinkState::connected;  // back: stop first, the navigator re-commands
-      wanted_translation_ = wanted_rotation_ = 0;
-      sent_translation_ = sent_rotation_ = 1;  // force a resend of the stop
+      state_ = LinkState::recovering;  // back: stop until the robot stands
+      send_stop(now_us);
     }
-    absorb(sip, now_us);
+    if (!absorb(sip, since_last_us, now_us)) {
+      ++odometry_faults_;
+      ++odometry_faults_total_;
+      if (odometry_faults_ >= kMaxOdometryFaults) {
+        send_stop(now_us);
+        state_ = LinkState::refused;
+        refusal_ = Refusal::odometry_implausible;
+        return;
+      }
+      state_ = LinkState::recovering;
+      send_stop(now_us);
+      return;
+    }
+    if (state_ == LinkState::recovering && standing) {
+      state_ = LinkState::connected;
+      wanted_translation_ = wanted_rotation_ = sent_translation_ = sent_rotation_ = 0;
+      last_motion_us_ = now_us;  // the stop just sent counts as the last command
+    }
   }
 
-  void absorb(const Sip& sip, std::uint64_t now_us) {
+  void lose_link(std::uint64_t now_us) {
+    state_ = LinkState::link_lost;
+    ++link_losses_;
+    lost_since_us_ = now_us;
+    wanted_translation_ = wanted_rotation_ = 0;
+    send_stop(now_us);
+  }
+
+  // E_STOP (no deceleration ramp), then zero velocities: whichever arrives
+  // first stops the robot, and none can start it.
+  void send_stop(std::uint64_t now_us) {
+    send_int(command::kEStop, 1, now_us);
+    send_int(command::kVel, 0, now_us);
+    send_int(command::kRVel, 0, now_us);
+    last_stop_us_ = now_us;
+  }
+
+  void start_handshake(std::uint64_t now_us) {
+    reconnecting_ = state_ != LinkState::disconnected;
+    port_closed_ = false;
+    parser_.reset();
+    state_ = LinkState::syncing;
+    sync_step_ = 0;
+    attempts_ = 0;
+    ++handshake_rounds_;
+    send_sync(now_us);
+  }
+
+  // Returns false when the SIP's odometry step is beyond what the robot can
+  // drive in the time since the previous SIP (the pose then re-syncs).
+  bool absorb(const Sip& sip, std::uint64_t since_last_us, std::uint64_t now_us) {
     if (!have_theta0_) {
       have_theta0_ = true;
       theta0_raw_ = sip.theta_raw;
     }
-    odometry_.update(sip);
+    // One SIP period of slack on top of the time since the last valid SIP,
+    // plus 50 mm and 5 degrees for encoder quantisation and jitter.
+    const double window_s = static_cast<double>(since_last_us) * 1e-6 + 0.1;
+    const double step_mm = params_.max_speed_mm_s * window_s + 50.0;
+    const double turn_rad = (params_.max_turn_deg_s * window_s + 5.0) * 0.017453292519943295;
+    const double max_step = step_mm / params_.dist_conv_mm;
+    const double max_turn = turn_rad / params_.angle_conv_rad;
+    const bool plausible = odometry_.update(sip, static_cast<std::int32_t>(max_step < 16384.0 ? max_step : 16384.0),
+                                            static_cast<std::int32_t>(max_turn < 2048.0 ? max_turn : 2048.0));
     // Deltas in the robot's encoder axes, turned into the frame of its pose
     // at the first SIP (x forward, y left).
     const double dx = static_cast<double>(odometry_.x_units()) * params_.dist_conv_mm;
@@ -237,6 +368,7 @@ class P2osClient final : public Sonar, public Drive {
       readings_[readings_head_] = r;
       readings_head_ = next;
     }
+    return plausible;
   }
 
   void read_identity(const Packet& p) {
@@ -252,18 +384,31 @@ class P2osClient final : public Sonar, public Drive {
   }
 
   void retry(std::uint64_t now_us) {
+    if (sync_step_ < 0) {  // the back-off is over: a new round
+      sync_step_ = 0;
+      send_sync(now_us);
+      return;
+    }
     ++attempts_;
-    if (attempts_ >= kMaxAttempts) {  // give up this round; start again later
+    state_ = LinkState::syncing;
+    if (attempts_ >= kMaxAttempts) {  // give up this round; wait, then start again
       ++handshake_failures_;
       attempts_ = 0;
+      sync_step_ = -1;
+      step_deadline_us_ = now_us + backoff_us_;
+      backoff_us_ = backoff_us_ * 2 > kMaxBackoffUs ? kMaxBackoffUs : backoff_us_ * 2;
+      return;
     }
     if (attempts_ % 4 == 3) send_int(command::kOpen, 1, now_us);  // "may be connected but not open": dislodge
-    state_ = LinkState::syncing;
     sync_step_ = 0;
     send_sync(now_us);
   }
 
   void send_sync(std::uint64_t now_us) {
+    // A robot still open from before hears SYNC0 as PULSE, which would
+    // revive a watchdog-stopped robot at its last speed: stop it first (a
+    // robot in the wait state ignores E_STOP).
+    if (reconnecting_ && sync_step_ == 0) send_int(command::kEStop, 1, now_us);
     send_bare(static_cast<std::uint8_t>(sync_step_), now_us);
     step_deadline_us_ = now_us + kReplyTimeoutUs;
   }
@@ -296,6 +441,7 @@ class P2osClient final : public Sonar, public Drive {
 
   SerialPort& port_;
   const RobotParams& params_;
+  RobotMatch match_;
   PacketParser parser_;
   OdometryUnwrapper odometry_;
   LinkState state_ = LinkState::disconnected;
@@ -308,6 +454,16 @@ class P2osClient final : public Sonar, public Drive {
   std::uint64_t last_sent_us_ = 0;
   std::uint64_t last_motion_us_ = 0;
   std::uint64_t now_us_ = 0;
+  std::uint64_t lost_since_us_ = 0;
+  std::uint64_t last_stop_us_ = 0;
+  std::uint64_t backoff_us_ = kFirstBackoffUs;
+  std::uint32_t handshake_rounds_ = 0;
+  std::uint32_t odometry_faults_ = 0;        // this connection
+  std::uint32_t odometry_faults_total_ = 0;
+  Refusal refusal_ = Refusal::none;
+  bool reconnecting_ = false;
+  bool port_closed_ = false;
+  bool ever_connected_ = false;
   std::int16_t wanted_translation_ = 0;
   std::int16_t wanted_rotation_ = 0;
   std::int16_t sent_translation_ = 0;

@@ -1,5 +1,5 @@
 // P2OS command numbers (client -> robot) and packet types (robot -> client).
-// Facts: shared/research/p2os-protocol.md, sections 4-7.
+// Numbers: README, "The P2OS link".
 #pragma once
 
 #include <cstdint>
@@ -24,6 +24,7 @@ constexpr std::uint8_t kDHead = 13;
 constexpr std::uint8_t kConfig = 18;
 constexpr std::uint8_t kEncoder = 19;
 constexpr std::uint8_t kRVel = 21;
+constexpr std::uint8_t kDCHead = 22;
 constexpr std::uint8_t kSetRA = 23;
 constexpr std::uint8_t kSonar = 28;
 constexpr std::uint8_t kStop = 29;

@@ -1,7 +1,7 @@
 // P2OS/ARCOS packet framing, both directions: FA FB, a count byte (bytes
 // after it, checksum included, at most 200), the type or command byte, the
 // data, and a 16-bit checksum sent high byte first. Data fields are
-// little-endian. Facts: shared/research/p2os-protocol.md, section 2.
+// little-endian. Framing: README, "The P2OS link".
 #pragma once
 
 #include <cstddef>
@@ -144,6 +144,10 @@ class PacketParser {
     }
     return Result::need_more;
   }
+
+  // Drops a half-received packet (a new connection starts clean); the
+  // counters are kept.
+  void reset() { state_ = State::seek_header0; }
 
   const Packet& packet() const { return packet_; }
   std::uint32_t bad_checksums() const { return bad_checksums_; }

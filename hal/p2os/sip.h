@@ -1,6 +1,6 @@
 // The standard Server Information Packet (types 0x32 / 0x33), decoded and
 // encoded. Offsets below are into Packet::data (the byte after the type).
-// Facts: shared/research/p2os-protocol.md, section 6.
+// Layout: the P2OS SIP table (README, "The P2OS link").
 #pragma once
 
 #include <cstddef>
@@ -91,14 +91,16 @@ class OdometryUnwrapper {
     x_units_ = y_units_ = theta_units_ = 0;
     reset_pending_ = true;
   }
-  // Returns the pose in raw units accumulated since the first SIP.
-  void update(const Sip& sip) {
+  // Accumulates the SIP's motion since the previous one. A step longer than
+  // max_step_units or a turn beyond max_turn_units is not motion any
+  // robot can make between two SIPs (a glitch, a reboot, a corrupted packet
+  // that passed the checksum): it is not accumulated, the pose re-syncs to
+  // the new raw values, and update() returns false.
+  bool update(const Sip& sip, std::int32_t max_step_units = 0x4000, std::int32_t max_turn_units = 2048) {
     if (!have_first_) {
       have_first_ = true;
-      last_x_ = sip.x_raw & 0x7FFF;
-      last_y_ = sip.y_raw & 0x7FFF;
-      last_theta_ = sip.theta_raw;
-      return;
+      remember(sip);
+      return true;
     }
     const std::int32_t dx = wrap15(static_cast<std::int32_t>(sip.x_raw & 0x7FFF) - last_x_);
     const std::int32_t dy = wrap15(static_cast<std::int32_t>(sip.y_raw & 0x7FFF) - last_y_);
@@ -113,14 +115,19 @@ class OdometryUnwrapper {
       x_units_ = x15;
       y_units_ = y15;
       theta_units_ = sip.theta_raw;
-    } else {
+      remember(sip);
+      return true;
+    }
+    const std::int64_t step_sq = static_cast<std::int64_t>(dx) * dx + static_cast<std::int64_t>(dy) * dy;
+    const bool plausible = step_sq <= static_cast<std::int64_t>(max_step_units) * max_step_units &&
+                           dtheta <= max_turn_units && dtheta >= -max_turn_units;
+    if (plausible) {
       x_units_ += dx;
       y_units_ += dy;
       theta_units_ += dtheta;
     }
-    last_x_ = sip.x_raw & 0x7FFF;
-    last_y_ = sip.y_raw & 0x7FFF;
-    last_theta_ = sip.theta_raw;
+    remember(sip);
+    return plausible;
   }
   // Displacement in the frame of the robot's raw encoder axes, raw units.
   std::int64_t x_units() const { return x_units_; }
@@ -128,6 +135,11 @@ class OdometryUnwrapper {
   std::int64_t theta_units() const { return theta_units_; }
 
  private:
+  void remember(const Sip& sip) {
+    last_x_ = sip.x_raw & 0x7FFF;
+    last_y_ = sip.y_raw & 0x7FFF;
+    last_theta_ = sip.theta_raw;
+  }
   static std::int32_t signed15(std::uint16_t raw) {
     const std::int32_t v = raw & 0x7FFF;
     return v >= 0x4000 ? v - 0x8000 : v;

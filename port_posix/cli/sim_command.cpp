@@ -25,17 +25,28 @@ void print_sim_help(std::FILE* out) {
   std::fprintf(out,
                "usage: safepath sim [--world FILE --resolution M --start X,Y] [--listen HOST:PORT | --pty] [options]\n"
                "\n"
-               "A simulated Pioneer 2-DX speaking P2OS: handshake, commands, a SIP every 100 ms,\n"
-               "16 sonar discs (30 degree beam, 5 m), differential drive with acceleration\n"
-               "limits, bumpers and stall on contact, the 2 s watchdog. Serves one client\n"
-               "after another until SIGINT or SIGTERM.\n"
+               "A simulated Pioneer 2-DX speaking P2OS: handshake, commands (VEL, RVEL, VEL2,\n"
+               "MOVE, HEAD, DHEAD, DCHEAD, SETV/SETA/SETRV/SETRA limits, STOP, E_STOP, SETO),\n"
+               "a SIP every 100 ms, 16 sonar discs (30 degree beam, 5 m), differential drive\n"
+               "with acceleration limits, bumpers and stall on contact, the 2 s watchdog.\n"
+               "Serves one client at a time until SIGINT or SIGTERM; each connection starts\n"
+               "afresh (clock, parser, motion, motors), the robot standing where it was.\n"
+               "A second client while one is served is refused (its connection is closed at\n"
+               "once, with a log line).\n"
                "\n"
                "  --world FILE       MovingAI .map or PGM (default: the bundled 10 m office)\n"
                "  --resolution M     metres per cell (default 0.1)\n"
                "  --start X,Y        the robot's start cell (default 5,5), facing +x\n"
-               "  --listen HOST:PORT TCP address (default 127.0.0.1:8101; other interfaces only if asked)\n"
+               "  --listen HOST:PORT TCP address (default 127.0.0.1:8101; other interfaces only if\n"
+               "                     asked). Port 0 binds a free port. Once listening, stdout\n"
+               "                     gets the stable line 'safepath sim: listening on HOST:PORT'\n"
+               "                     with the real port, for scripts to read.\n"
                "  --pty              serve on a pseudo-terminal instead; its path is printed\n"
                "  --answer-config    reply to CONFIG requests (ARIA works either way)\n"
+               "  --seed N           seed of the sonar noise (default 1): same seed, same readings\n"
+               "  --handshake-timeout S  drop a TCP client that has not sent OPEN within S seconds\n"
+               "                     (default 10)\n"
+               "  --idle-timeout S   drop a TCP client that sent nothing for S seconds (default 30)\n"
                "  -h, --help         this text\n");
 }
 
@@ -44,28 +55,74 @@ int usage_error(const std::string& message) {
   return kExitUsage;
 }
 
-// Serves one connection until it closes (or CLOSE on TCP, or a signal).
-void serve(FdSerialPort& port, RobotSim& sim, bool hang_up_on_close) {
+struct ServeLimits {
+  std::uint64_t handshake_timeout_us = 10000000;
+  std::uint64_t idle_timeout_us = 30000000;
+};
+
+void say(const char* text) {
+  std::printf("safepath sim: %s\n", text);
+  std::fflush(stdout);
+}
+
+// Accepts and closes at once every connection waiting on server_fd: one
+// robot, one client.
+void refuse_waiting_clients(int server_fd) {
+  if (server_fd < 0) return;
+  for (int i = 0; i < 16; ++i) {
+    pollfd p{server_fd, POLLIN, 0};
+    if (poll(&p, 1, 0) <= 0) return;
+    const int extra = accept4(server_fd, nullptr, nullptr, SOCK_CLOEXEC);
+    if (extra < 0) return;
+    ::close(extra);
+    say("refused a second client: busy with one");
+  }
+}
+
+// Serves one connection until it closes (or CLOSE on TCP, a time-out, or a
+// signal). Each connection has its own clock, starting at 0.
+void serve(FdSerialPort& port, RobotSim& sim, bool tcp, int server_fd, const ServeLimits& limits) {
   MonotonicClock clock;
   const std::uint64_t t0 = clock.now_us();
   std::uint64_t next = 0;
+  std::uint64_t last_heard = 0;
   std::uint8_t buffer[4096];
-  sim.reset_link();
+  sim.reset_link(0);
   while (!g_stop_requested) {
     next += 10000;
     clock.wait_until_us(t0 + next);
+    if (tcp) refuse_waiting_clients(server_fd);
     const hal::SerialResult r = port.read(buffer, sizeof buffer);
-    if (r.status == hal::SerialStatus::closed && hang_up_on_close) return;
-    if (r.bytes) sim.receive(buffer, r.bytes, next);
+    if (r.status != hal::SerialStatus::ok && tcp) return;
+    if (r.bytes) {
+      sim.receive(buffer, r.bytes, next);
+      last_heard = next;
+    }
     sim.advance(next);
     auto& out = sim.outgoing();
     if (!out.empty()) {
       const hal::SerialResult w = port.write(out.data(), out.size());
-      if (w.status != hal::SerialStatus::ok && hang_up_on_close) return;
+      if (w.status != hal::SerialStatus::ok && tcp) return;
       out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(w.bytes));
     }
-    if (hang_up_on_close && sim.close_requested()) return;  // as MobileSim: CLOSE ends the TCP session
+    if (!tcp) continue;
+    if (sim.close_requested()) return;  // as MobileSim: CLOSE ends the TCP session
+    if (sim.link() == RobotSim::Link::waiting && next > limits.handshake_timeout_us) {
+      say("dropped a client that did not complete the handshake in time");
+      return;
+    }
+    if (next > last_heard + limits.idle_timeout_us) {
+      say("dropped a client that went silent");
+      return;
+    }
   }
+}
+
+bool parse_seconds(const std::string& text, std::uint64_t& us) {
+  double s = 0;
+  if (!parse_double(text, s) || !(s > 0) || s > 86400) return false;
+  us = static_cast<std::uint64_t>(s * 1e6);
+  return true;
 }
 
 }  // namespace
@@ -77,6 +134,7 @@ int run_sim_command(int argc, char** argv) {
   SimConfig config;
   std::string listen = "127.0.0.1:8101";
   bool use_pty = false;
+  ServeLimits limits;
   while (!args.empty() && args.error().empty()) {
     const std::string option = args.next();
     std::string value;
@@ -99,6 +157,17 @@ int run_sim_command(int argc, char** argv) {
       use_pty = true;
     } else if (option == "--answer-config") {
       config.answer_config = true;
+    } else if (option == "--seed") {
+      unsigned long seed = 0;
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, seed) || seed > 0xFFFFFFFFul) args.fail("--seed needs a number from 0 to 4294967295");
+      config.seed = static_cast<std::uint32_t>(seed);
+    } else if (option == "--handshake-timeout") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_seconds(value, limits.handshake_timeout_us)) args.fail("--handshake-timeout needs seconds (0 to 86400)");
+    } else if (option == "--idle-timeout") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_seconds(value, limits.idle_timeout_us)) args.fail("--idle-timeout needs seconds (0 to 86400)");
     } else {
       args.fail("unknown option '" + option + "'");
     }
@@ -133,7 +202,7 @@ int run_sim_command(int argc, char** argv) {
     std::printf("safepath sim: serving P2OS on %s\n", pty.path.c_str());
     std::fflush(stdout);
     FdSerialPort port(pty.fd);
-    serve(port, sim, false);
+    serve(port, sim, false, -1, limits);
     std::printf("safepath sim: stopped\n");
     return kExitOk;
   }
@@ -152,14 +221,12 @@ int run_sim_command(int argc, char** argv) {
     if (poll(&p, 1, 200) <= 0) continue;
     const int client = accept4(server.fd, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (client < 0) continue;
-    std::printf("safepath sim: client connected\n");
-    std::fflush(stdout);
+    say("client connected");
     FdSerialPort connection(client);
     const int flags = 1;
     setsockopt(client, SOL_SOCKET, SO_KEEPALIVE, &flags, sizeof flags);
-    serve(connection, sim, true);
-    std::printf("safepath sim: client gone\n");
-    std::fflush(stdout);
+    serve(connection, sim, true, server.fd, limits);
+    say("client gone");
   }
   ::close(server.fd);
   std::printf("safepath sim: stopped\n");

@@ -27,10 +27,21 @@ double approach(double value, double target, double up, double down, double dt) 
 
 RobotSim::RobotSim(const GridMap& world, const SimConfig& config, TruePose start)
     : world_(world), config_(config), pose_(start), odometry_origin_(start), rng_(config.seed) {
-  reset_link();
+  reset_link(0);
 }
 
-void RobotSim::reset_link() {
+void RobotSim::reset_link(std::uint64_t now_us) {
+  parser_.reset();
+  out_.clear();
+  sim_time_us_ = now_us;
+  last_command_us_ = now_us;
+  next_sip_us_ = next_sonar_us_ = now_us;
+  first_sip_us_ = 0;
+  v_mm_s_ = w_deg_s_ = 0.0;
+  moving_to_distance_ = turning_to_heading_ = false;
+  move_remaining_mm_ = 0.0;
+  stalled_ = false;
+  bumpers_ = 0;
   link_ = Link::waiting;
   sync_stage_ = 0;
   close_requested_ = false;
@@ -105,14 +116,17 @@ void RobotSim::handle_open(const Packet& p, std::uint64_t now_us) {
       break;
     case cmd::kClose:
       motors_enabled_ = false;
-      target_v_mm_s_ = target_w_deg_s_ = 0.0;
+      stop_targets();
       v_mm_s_ = w_deg_s_ = 0.0;
       link_ = Link::waiting;
       sync_stage_ = 0;
       close_requested_ = true;
       break;
     case cmd::kEnable:
+      // Commands sent while the motors were off are not kept: ENABLE
+      // starts from standing, either way.
       if (has_int) motors_enabled_ = arg != 0;
+      if (has_int) stop_targets();
       break;
     case cmd::kSetA:
       if (has_int && arg > 0) trans_accel_ = arg;
@@ -131,14 +145,46 @@ void RobotSim::handle_open(const Packet& p, std::uint64_t now_us) {
       odometry_origin_ = pose_;
       break;
     case cmd::kVel:
-      if (has_int) target_v_mm_s_ = std::clamp<double>(arg, -max_v_mm_s_, max_v_mm_s_);
+      if (has_int && motors_enabled_) {
+        target_v_mm_s_ = std::clamp<double>(arg, -max_v_mm_s_, max_v_mm_s_);
+        moving_to_distance_ = false;
+      }
       break;
     case cmd::kRVel:
     case cmd::kRotate:
-      if (has_int) target_w_deg_s_ = std::clamp<double>(arg, -max_w_deg_s_, max_w_deg_s_);
+      if (has_int && motors_enabled_) {
+        target_w_deg_s_ = std::clamp<double>(arg, -max_w_deg_s_, max_w_deg_s_);
+        turning_to_heading_ = false;
+      }
+      break;
+    case cmd::kMove:
+      if (has_int && motors_enabled_) {
+        moving_to_distance_ = true;
+        move_remaining_mm_ = arg;
+      }
+      break;
+    case cmd::kHead:  // absolute, in the odometry frame (degrees, counter-clockwise)
+      if (has_int && motors_enabled_) {
+        turning_to_heading_ = true;
+        heading_setpoint_rad_ = std::remainder(odometry_origin_.theta_rad + arg * kPi / 180.0, 2.0 * kPi);
+      }
+      break;
+    case cmd::kDHead:  // relative to the current heading
+      if (has_int && motors_enabled_) {
+        turning_to_heading_ = true;
+        heading_setpoint_rad_ = std::remainder(pose_.theta_rad + arg * kPi / 180.0, 2.0 * kPi);
+      }
+      break;
+    case cmd::kDCHead:  // relative to the last heading setpoint
+      if (has_int && motors_enabled_) {
+        const double base = turning_to_heading_ ? heading_setpoint_rad_ : pose_.theta_rad;
+        turning_to_heading_ = true;
+        heading_setpoint_rad_ = std::remainder(base + arg * kPi / 180.0, 2.0 * kPi);
+      }
       break;
     case cmd::kVel2:
-      if (has_int) {
+      if (has_int && motors_enabled_) {
+        moving_to_distance_ = turning_to_heading_ = false;
         // The packed value may arrive negated (0x1B): rebuild the 16 bits first.
         const std::uint16_t packed = static_cast<std::uint16_t>(static_cast<std::int16_t>(arg));
         const double left = static_cast<std::int8_t>(packed >> 8) * config_.robot->vel2_divisor_mm_s;
@@ -149,10 +195,10 @@ void RobotSim::handle_open(const Packet& p, std::uint64_t now_us) {
       }
       break;
     case cmd::kStop:
-      target_v_mm_s_ = target_w_deg_s_ = 0.0;
+      stop_targets();
       break;
     case cmd::kEStop:
-      target_v_mm_s_ = target_w_deg_s_ = 0.0;
+      stop_targets();
       v_mm_s_ = w_deg_s_ = 0.0;
       break;
     case cmd::kSonar:
@@ -204,10 +250,35 @@ void RobotSim::advance(std::uint64_t now_us) {
   }
 }
 
+void RobotSim::stop_targets() {
+  target_v_mm_s_ = target_w_deg_s_ = 0.0;
+  moving_to_distance_ = turning_to_heading_ = false;
+  move_remaining_mm_ = 0.0;
+}
+
+// The speeds the position modes ask for now: the fastest profile that can
+// still stop at the setpoint with the deceleration limit, capped by the
+// SETV/SETRV maxima.
+void RobotSim::steer(double dt, double& target_v, double& target_w) const {
+  if (moving_to_distance_) {
+    const double remaining = move_remaining_mm_;
+    const double reachable = std::sqrt(2.0 * trans_decel_ * std::fabs(remaining));
+    const double speed = std::min({max_v_mm_s_, reachable, std::fabs(remaining) / dt});
+    target_v = remaining >= 0.0 ? speed : -speed;
+  }
+  if (turning_to_heading_) {
+    const double error_deg = std::remainder(heading_setpoint_rad_ - pose_.theta_rad, 2.0 * kPi) * 180.0 / kPi;
+    const double reachable = std::sqrt(2.0 * rot_accel_ * std::fabs(error_deg));
+    const double rate = std::min({max_w_deg_s_, reachable, std::fabs(error_deg) / dt});
+    target_w = error_deg >= 0.0 ? rate : -rate;
+  }
+}
+
 void RobotSim::physics_step(double dt) {
   const bool driving = link_ == Link::open && motors_enabled_ && !watchdog_stopped_;
-  const double tv = driving ? target_v_mm_s_ : 0.0;
-  const double tw = driving ? target_w_deg_s_ : 0.0;
+  double tv = target_v_mm_s_, tw = target_w_deg_s_;
+  steer(dt, tv, tw);
+  if (!driving) tv = tw = 0.0;
   v_mm_s_ = approach(v_mm_s_, tv, trans_accel_, trans_decel_, dt);
   w_deg_s_ = approach(w_deg_s_, tw, rot_accel_, rot_accel_, dt);
   pose_.theta_rad += w_deg_s_ * kPi / 180.0 * dt;
@@ -227,6 +298,19 @@ void RobotSim::physics_step(double dt) {
   }
   pose_.x_m = nx;
   pose_.y_m = ny;
+  if (moving_to_distance_) {
+    const double moved = v_mm_s_ * dt;
+    move_remaining_mm_ -= moved;
+    if (std::fabs(move_remaining_mm_) < 0.5 && std::fabs(v_mm_s_) < 1.0) moving_to_distance_ = false;
+  }
+}
+
+double RobotSim::odometry_heading_deg() const {
+  return std::remainder(pose_.theta_rad - odometry_origin_.theta_rad, 2.0 * kPi) * 180.0 / kPi;
+}
+
+double RobotSim::odometry_distance_mm() const {
+  return std::hypot(pose_.x_m - odometry_origin_.x_m, pose_.y_m - odometry_origin_.y_m) * 1000.0;
 }
 
 bool RobotSim::blocked_at(double x_m, double y_m) const {
@@ -364,6 +448,7 @@ void RobotSim::send_sip() {
   sip.reading_count = pending_readings_.size();
   std::copy(pending_readings_.begin(), pending_readings_.end(), sip.readings);
   pending_readings_.clear();
+  if (first_sip_us_ == 0) first_sip_us_ = sim_time_us_ == 0 ? 1 : sim_time_us_;
   PacketWriter w(0);
   hal::p2os::encode_sip(sip, w);
   const std::uint8_t* bytes = w.finish();

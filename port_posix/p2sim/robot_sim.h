@@ -3,7 +3,7 @@
 // the 2 s watchdog) over a differential-drive robot in a grid world with
 // 16 ray-cast sonar discs. Transport-free: bytes in, bytes out, time passed
 // in, so the same simulator serves a pty, a TCP socket or a test.
-// Facts: shared/research/p2os-protocol.md, sections 4-10.
+// Protocol facts: README, "The P2OS link".
 #pragma once
 
 #include <cstdint>
@@ -58,13 +58,25 @@ class RobotSim {
   void advance(std::uint64_t now_us);
   // Bytes for the client produced so far; the caller sends and clears them.
   std::vector<std::uint8_t>& outgoing() { return out_; }
-  // A new client: back to the wait state (the robot stays where it is).
-  void reset_link();
+  // A new client at now_us: back to the wait state with nothing of the
+  // previous connection left (half-parsed packet, unsent bytes, commanded
+  // motion, motors, limits); the robot stays where it is, standing, and
+  // the simulation clock continues from now_us (each connection may bring
+  // its own clock).
+  void reset_link(std::uint64_t now_us = 0);
 
   Link link() const { return link_; }
   bool close_requested() const { return close_requested_; }  // CLOSE seen (a TCP server hangs up)
   const TruePose& pose() const { return pose_; }
   double speed_mm_s() const { return v_mm_s_; }
+  double turn_rate_deg_s() const { return w_deg_s_; }
+  // Heading in the odometry frame (since the last SETO), degrees in (-180, 180].
+  double odometry_heading_deg() const;
+  // Distance from the odometry origin (since the last SETO), mm.
+  double odometry_distance_mm() const;
+  std::uint64_t sim_time_us() const { return sim_time_us_; }
+  // Time of the first SIP sent in this connection (0: none yet).
+  std::uint64_t first_sip_us() const { return first_sip_us_; }
   std::uint32_t contacts() const { return contacts_; }  // moves stopped by an obstacle
   std::uint32_t watchdog_trips() const { return watchdog_trips_; }
   bool motors_enabled() const { return motors_enabled_; }
@@ -77,6 +89,8 @@ class RobotSim {
   void handle_waiting(const hal::p2os::Packet& p);
   void handle_open(const hal::p2os::Packet& p, std::uint64_t now_us);
   void physics_step(double dt_s);
+  void steer(double dt_s, double& target_v, double& target_w) const;
+  void stop_targets();
   void fire_sonar(std::uint64_t now_us);
   void send_sip();
   void send(hal::p2os::PacketWriter& w);
@@ -97,6 +111,12 @@ class RobotSim {
   double w_deg_s_ = 0.0;
   double target_v_mm_s_ = 0.0;
   double target_w_deg_s_ = 0.0;
+  // P2OS position modes: MOVE drives a distance, HEAD/DHEAD/DCHEAD turn to
+  // a heading; VEL, RVEL, VEL2 and the stops return to velocity mode.
+  bool moving_to_distance_ = false;
+  double move_remaining_mm_ = 0.0;  // signed, along the heading
+  bool turning_to_heading_ = false;
+  double heading_setpoint_rad_ = 0.0;  // world frame
   double max_v_mm_s_ = 0.0;
   double max_w_deg_s_ = 0.0;
   double trans_accel_ = 0.0;
@@ -111,6 +131,7 @@ class RobotSim {
   std::uint64_t sim_time_us_ = 0;
   std::uint64_t next_sip_us_ = 0;
   std::uint64_t next_sonar_us_ = 0;
+  std::uint64_t first_sip_us_ = 0;
   int sonar_index_ = 0;  // position in each array's firing order
   std::uint32_t contacts_ = 0;
   std::uint32_t watchdog_trips_ = 0;

@@ -42,6 +42,8 @@ bool make_raw(int fd, speed_t speed) {
 
 }  // namespace
 
+FdSerialPort::FdSerialPort(int fd) : fd_(fd), is_tty_(fd >= 0 && ::isatty(fd) == 1) {}
+
 FdSerialPort::~FdSerialPort() {
   if (fd_ >= 0) ::close(fd_);
 }
@@ -49,7 +51,9 @@ FdSerialPort::~FdSerialPort() {
 hal::SerialResult FdSerialPort::read(std::uint8_t* buffer, std::size_t capacity) {
   const ssize_t n = ::read(fd_, buffer, capacity);
   if (n > 0) return {hal::SerialStatus::ok, static_cast<std::size_t>(n)};
-  if (n == 0) return {hal::SerialStatus::closed, 0};
+  // End of file on a socket or pipe; a raw tty with VMIN = 0 returns 0
+  // when it has nothing, which is not a hang-up.
+  if (n == 0) return {is_tty_ ? hal::SerialStatus::ok : hal::SerialStatus::closed, 0};
   if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR) return {hal::SerialStatus::ok, 0};
   if (errno == EIO) return {hal::SerialStatus::closed, 0};  // pty peer gone
   return {hal::SerialStatus::error, 0};
@@ -151,7 +155,7 @@ OpenResult listen_tcp(const std::string& host, int port) {
     r.error = "not an IPv4 address: " + host;
     return r;
   }
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(fd, 1) != 0) {
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 || ::listen(fd, 8) != 0) {
     OpenResult r = fail("cannot listen on " + host + ":" + std::to_string(port));
     ::close(fd);
     return r;

@@ -10,9 +10,9 @@ namespace safepath::posix {
 
 class FdSerialPort final : public hal::SerialPort {
  public:
-  explicit FdSerialPort(int fd) : fd_(fd) {}
+  explicit FdSerialPort(int fd);
   ~FdSerialPort();
-  FdSerialPort(FdSerialPort&& other) noexcept : fd_(other.fd_) { other.fd_ = -1; }
+  FdSerialPort(FdSerialPort&& other) noexcept : fd_(other.fd_), is_tty_(other.is_tty_) { other.fd_ = -1; }
 
   hal::SerialResult read(std::uint8_t* buffer, std::size_t capacity) override;
   hal::SerialResult write(const std::uint8_t* data, std::size_t size) override;
@@ -20,6 +20,7 @@ class FdSerialPort final : public hal::SerialPort {
 
  private:
   int fd_;
+  bool is_tty_ = false;
 };
 
 struct OpenResult {
