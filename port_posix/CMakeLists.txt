@@ -13,6 +13,7 @@ add_library(safepath_posix STATIC
   cli/bench_explore.cpp
   p2sim/robot_sim.cpp
   serial/fd_serial.cpp
+  serial/faulty_link.cpp
   firmware/experiment.cpp
   cli/demo_command.cpp
   cli/sim_command.cpp

@@ -108,6 +108,9 @@ class PacketWriter {
 // Incremental parser that resynchronises after garbage: it scans for FA FB,
 // drops packets with a bad checksum or an impossible count, and drops a
 // packet whose bytes stall for longer than kByteTimeoutUs (as ARIA does).
+// Unlike ARIA, the bytes of a packet that failed its checksum are scanned
+// again for a header: a corrupted count byte would otherwise swallow the
+// packets that follow it (up to 200 bytes, four SIPs).
 class PacketParser {
  public:
   static constexpr std::uint64_t kByteTimeoutUs = 100000;
@@ -115,10 +118,34 @@ class PacketParser {
   enum class Result : unsigned char { need_more, packet, bad_checksum, bad_count };
 
   // Feeds one byte received at now_us; on Result::packet, packet() holds it
-  // until the next call.
+  // until the next call. At most one packet per call: bytes being scanned
+  // again are consumed before the new one, one packet per call.
   Result feed(std::uint8_t byte, std::uint64_t now_us) {
     if (state_ != State::seek_header0 && now_us > last_byte_us_ + kByteTimeoutUs) state_ = State::seek_header0;
     last_byte_us_ = now_us;
+    if (rescan_at_ == rescan_size_) return step(byte);
+    if (rescan_size_ < kRescanCapacity) rescan_[rescan_size_++] = byte;  // cannot overflow: see drain()
+    return drain();
+  }
+
+  // Drops a half-received packet (a new connection starts clean); the
+  // counters are kept.
+  void reset() {
+    state_ = State::seek_header0;
+    rescan_at_ = rescan_size_ = 0;
+  }
+
+  const Packet& packet() const { return packet_; }
+  std::uint32_t bad_checksums() const { return bad_checksums_; }
+  std::uint32_t bad_counts() const { return bad_counts_; }
+
+ private:
+  enum class State : unsigned char { seek_header0, seek_header1, count, body };
+  // A failed packet's count and body, plus the bytes that arrive while
+  // they are scanned again (drain() consumes at least one byte per call).
+  static constexpr std::size_t kRescanCapacity = 2 * kMaxPacketBytes;
+
+  Result step(std::uint8_t byte) {
     switch (state_) {
       case State::seek_header0:
         if (byte == kHeader0) state_ = State::seek_header1;
@@ -145,28 +172,47 @@ class PacketParser {
     return Result::need_more;
   }
 
-  // Drops a half-received packet (a new connection starts clean); the
-  // counters are kept.
-  void reset() { state_ = State::seek_header0; }
-
-  const Packet& packet() const { return packet_; }
-  std::uint32_t bad_checksums() const { return bad_checksums_; }
-  std::uint32_t bad_counts() const { return bad_counts_; }
-
- private:
-  enum class State : unsigned char { seek_header0, seek_header1, count, body };
+  // Consumes queued bytes until a packet comes out or none are left.
+  Result drain() {
+    Result last = Result::need_more;
+    while (rescan_at_ < rescan_size_) {
+      last = step(rescan_[rescan_at_++]);
+      if (last == Result::packet) break;
+    }
+    if (rescan_at_ == rescan_size_) rescan_at_ = rescan_size_ = 0;
+    return last;
+  }
 
   Result finish_body() {
     const std::size_t body = count_ - 2;  // type + data
     const std::uint16_t expected = static_cast<std::uint16_t>((body_[body] << 8) | body_[body + 1]);
     if (checksum(body_, body) != expected) {
       ++bad_checksums_;
+      queue_for_rescan();
       return Result::bad_checksum;
     }
     packet_.type = body_[0];
     packet_.size = body - 1;
     for (std::size_t i = 0; i < packet_.size; ++i) packet_.data[i] = body_[1 + i];
     return Result::packet;
+  }
+
+  // Puts the failed packet's count byte and body in front of the queued
+  // bytes: the next header may be among them. Each rescan starts at least
+  // three bytes further on in the stream, so it ends.
+  void queue_for_rescan() {
+    const std::size_t failed = 1 + count_;
+    const std::size_t queued = rescan_size_ - rescan_at_;
+    if (failed + queued > kRescanCapacity) return;  // never with the sizes above; dropping is safe
+    if (failed > rescan_at_) {  // overlapping move: copy from the end
+      for (std::size_t i = queued; i > 0; --i) rescan_[failed + i - 1] = rescan_[rescan_at_ + i - 1];
+    } else {
+      for (std::size_t i = 0; i < queued; ++i) rescan_[failed + i] = rescan_[rescan_at_ + i];
+    }
+    rescan_[0] = static_cast<std::uint8_t>(count_);
+    for (std::size_t i = 0; i < count_; ++i) rescan_[1 + i] = body_[i];
+    rescan_at_ = 0;
+    rescan_size_ = failed + queued;
   }
 
   State state_ = State::seek_header0;
@@ -177,6 +223,9 @@ class PacketParser {
   std::uint32_t bad_checksums_ = 0;
   std::uint32_t bad_counts_ = 0;
   Packet packet_{};
+  std::uint8_t rescan_[kRescanCapacity] = {};
+  std::size_t rescan_at_ = 0;
+  std::size_t rescan_size_ = 0;
 };
 
 }  // namespace safepath::hal::p2os

@@ -33,6 +33,14 @@ void print_demo_help(std::FILE* out) {
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"
                "  --json             print the summary as one JSON object\n"
+               "  --seed N           seed of the simulated sonar noise (default 1): same seed,\n"
+               "                     same run, bit for bit\n"
+               "  --link-faults SPEC faults injected on the firmware's serial link, comma-separated:\n"
+               "                     corrupt=R, drop=R, dup=R, burst=R (R: fraction of bytes, each\n"
+               "                     direction), delay-ms=D, jitter-ms=J, cut=T+D (both ways from\n"
+               "                     T s for D s), cut-rx=T+D (no SIPs, the robot still hears),\n"
+               "                     cut-tx=T+D (the robot hears nothing), seed=N.\n"
+               "                     e.g. --link-faults corrupt=0.01,cut-rx=20+2\n"
                "%s"
                "  -h, --help         this text\n"
                "\n"
@@ -92,6 +100,15 @@ int run_demo_command(int argc, char** argv) {
       args.value_of(option, csv_path);
     } else if (option == "--json") {
       json = true;
+    } else if (option == "--seed") {
+      unsigned long seed = 0;
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, seed) || seed > 0xFFFFFFFFul) args.fail("--seed needs a number from 0 to 4294967295");
+      options.sim_seed = static_cast<std::uint32_t>(seed);
+    } else if (option == "--link-faults") {
+      if (!args.value_of(option, value)) break;
+      const std::string error = parse_link_faults(value, options.link_faults);
+      if (!error.empty()) args.fail(error);
     } else {
       args.fail("unknown option '" + option + "'");
     }
@@ -135,6 +152,20 @@ int run_demo_command(int argc, char** argv) {
     j.key("tick_us_median").value(report.tick_us_median, 1);
     j.key("tick_us_max").value(report.tick_us_max, 1);
     j.key("ticks").value(report.ticks);
+    j.key("link").begin_object();
+    j.key("bad_packets").value(static_cast<unsigned>(report.bad_packets));
+    j.key("link_losses").value(static_cast<unsigned>(report.link_losses));
+    j.key("odometry_faults").value(static_cast<unsigned>(report.odometry_faults));
+    j.key("bytes_corrupted").value(static_cast<double>(report.link_stats.bytes_corrupted), 0);
+    j.key("bytes_dropped").value(static_cast<double>(report.link_stats.bytes_dropped), 0);
+    j.key("cuts").begin_array();
+    for (const CutReport& c : report.cuts) {
+      j.begin_object().key("start_s").value(c.cut.start_s, 2).key("duration_s").value(c.cut.duration_s, 2);
+      j.key("direction").value(std::string(to_string(c.cut.direction)));
+      j.key("stop_command_latency_s").value(c.stop_command_latency_s, 2).key("standing_latency_s").value(c.standing_latency_s, 2);
+      j.key("motion_commands_while_down").value(static_cast<unsigned>(c.motion_commands)).end_object();
+    }
+    j.end_array().end_object();
     j.key("trajectory").begin_array();
     for (const auto& p : report.trajectory) j.begin_array().value(p.x, 3).value(p.y, 3).end_array();
     j.end_array();
@@ -152,6 +183,17 @@ int run_demo_command(int argc, char** argv) {
                 report.min_clearance_m, report.overruns);
     std::printf("tick compute time: median %.0f us, max %.0f us over %zu ticks\n", report.tick_us_median, report.tick_us_max,
                 report.ticks);
+    if (options.link_faults.any()) {
+      std::printf("link: %u bad packets, %u link losses, %u odometry faults; injected %llu corrupted, %llu dropped bytes\n",
+                  report.bad_packets, report.link_losses, report.odometry_faults,
+                  static_cast<unsigned long long>(report.link_stats.bytes_corrupted),
+                  static_cast<unsigned long long>(report.link_stats.bytes_dropped));
+      for (const CutReport& c : report.cuts) {
+        std::printf("cut %s at %.1f s for %.1f s: first stop %.2f s after the last SIP, robot standing after %.2f s, %u motion commands while down\n",
+                    to_string(c.cut.direction), c.cut.start_s, c.cut.duration_s, c.stop_command_latency_s, c.standing_latency_s,
+                    c.motion_commands);
+      }
+    }
     std::printf("wrote %s and %s\n", svg_path.c_str(), csv_path.c_str());
   }
   std::ofstream svg(svg_path, std::ios::binary);

@@ -45,18 +45,31 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
 
   SimConfig sim_config;
   sim_config.resolution_m = res;
+  sim_config.seed = o.sim_seed;
   const TruePose start_pose{(start.x + 0.5) * res, world.height * res - (start.y + 0.5) * res, 0.0};
   RobotSim sim(world, sim_config, start_pose);
-  auto firmware = std::make_unique<RobotFirmware<W, H>>(firmware_end, o.navigator);
+  MonotonicClock wall;
+  SimulatedClock simulated;
+  hal::Clock& clock = o.realtime ? static_cast<hal::Clock&>(wall) : static_cast<hal::Clock&>(simulated);
+  const std::uint64_t t0 = clock.now_us();
+  // The faults act in the run's own time (seconds since its start).
+  struct RunClock final : hal::Clock {
+    hal::Clock& base;
+    std::uint64_t start;
+    RunClock(hal::Clock& b, std::uint64_t s) : base(b), start(s) {}
+    std::uint64_t now_us() override { return base.now_us() - start; }
+    void wait_until_us(std::uint64_t deadline_us) override { base.wait_until_us(start + deadline_us); }
+  } run_clock(clock, t0);
+  FaultyLink faulty(firmware_end, run_clock, o.link_faults);
+  const bool faults = o.link_faults.any();
+  hal::SerialPort& firmware_port = faults ? static_cast<hal::SerialPort&>(faulty) : static_cast<hal::SerialPort&>(firmware_end);
+  auto firmware = std::make_unique<RobotFirmware<W, H>>(firmware_port, o.navigator);
   if (firmware->params_check() != ParamCheck::ok) {
     report.status = "setup_error";
     report.error = to_message(firmware->params_check());
     return report;
   }
-  MonotonicClock wall;
-  SimulatedClock simulated;
-  hal::Clock& clock = o.realtime ? static_cast<hal::Clock&>(wall) : static_cast<hal::Clock&>(simulated);
-  const std::uint64_t t0 = clock.now_us();
+  std::vector<char> standing;  // per 10 ms step: both wheels still
   firmware->start(0, GridPose{(start.x + 0.5) * res, (start.y + 0.5) * res, 0.0});
   firmware->set_goal(goal);
 
@@ -98,6 +111,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       sent += w.bytes;
     }
     out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(sent));
+    if (faults) faulty.pump();
+    standing.push_back(std::fabs(sim.speed_mm_s()) < 1.0 && std::fabs(sim.turn_rate_deg_s()) < 0.5 ? 1 : 0);
     const Point2 here = map_point(sim.pose());
     const Point2& last = report.trajectory.back();
     const double step = std::hypot(here.x - last.x, here.y - last.y);
@@ -144,6 +159,28 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   }
   firmware->shutdown(sim_us);
   report.collisions = sim.contacts();
+  report.bad_packets = firmware->client().bad_packets();
+  report.link_losses = firmware->client().link_losses();
+  report.odometry_faults = firmware->client().odometry_faults();
+  report.link_stats = faulty.stats();
+  const auto standing_from = [&](double t_s) {
+    for (std::size_t k = static_cast<std::size_t>(std::max(0.0, t_s) * 100.0); k < standing.size(); ++k)
+      if (standing[k]) return static_cast<double>(k + 1) * 0.01 - t_s;
+    return -1.0;
+  };
+  for (const CutOutcome& c : faulty.cut_outcomes()) {
+    CutReport cr;
+    cr.cut = c.cut;
+    cr.link_back_s = c.link_back_s;
+    cr.motion_commands = c.motion_commands;
+    if (c.cut.direction == CutDirection::to_robot) {
+      cr.standing_latency_s = standing_from(c.cut.start_s);
+    } else if (c.last_sip_s >= 0) {
+      cr.stop_command_latency_s = c.first_stop_s >= 0 ? c.first_stop_s - c.last_sip_s : -1.0;
+      cr.standing_latency_s = standing_from(c.last_sip_s);
+    }
+    report.cuts.push_back(cr);
+  }
   report.tick_us_median = median_of(tick_us);
   report.tick_us_max = tick_us.empty() ? 0.0 : *std::max_element(tick_us.begin(), tick_us.end());
   report.learned.assign(static_cast<std::size_t>(world.width) * world.height, 0);

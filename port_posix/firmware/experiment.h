@@ -12,6 +12,7 @@
 #include "core/navigator.h"
 #include "port_posix/maps/grid_map.h"
 #include "port_posix/output/svg_scene.h"
+#include "port_posix/serial/faulty_link.h"
 
 namespace safepath::posix {
 
@@ -22,6 +23,21 @@ struct ExperimentOptions {
   double leg_time_limit_s = 900.0;   // simulated seconds per leg
   NavigatorConfig navigator{};
   std::string csv_path;              // per-tick telemetry, empty: none
+  std::uint32_t sim_seed = 1;        // the simulator's sonar noise
+  LinkFaultSpec link_faults{};       // injected between firmware and robot (none by default)
+};
+
+// What happened around one link cut (times in simulated seconds).
+struct CutReport {
+  LinkCut cut;
+  // From the last SIP before the cut: to the client's first E_STOP, and to
+  // the simulated robot standing (both wheels still). For a cut towards the
+  // robot only, the client cannot notice; the robot's own 2 s watchdog
+  // stops it, measured from the cut's start.
+  double stop_command_latency_s = -1.0;
+  double standing_latency_s = -1.0;
+  std::uint32_t motion_commands = 0;  // sent after the first stop, before SIPs came back
+  double link_back_s = -1.0;
 };
 
 struct ExperimentLeg {
@@ -45,6 +61,11 @@ struct ExperimentReport {
   std::vector<Point2> trajectory;     // true positions, metres, map frame (y down)
   std::vector<std::size_t> leg_starts;
   std::vector<std::uint8_t> learned;  // HIMM obstacle cells at the end, row-major
+  std::uint32_t bad_packets = 0;      // the client's bad checksums and counts
+  std::uint32_t link_losses = 0;
+  std::uint32_t odometry_faults = 0;
+  LinkFaultStats link_stats{};
+  std::vector<CutReport> cuts;
 };
 
 ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& options);
