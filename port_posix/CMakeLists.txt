@@ -14,6 +14,7 @@ add_library(safepath_posix STATIC
   p2sim/robot_sim.cpp
   serial/fd_serial.cpp
   serial/faulty_link.cpp
+  serial/reopening_port.cpp
   firmware/experiment.cpp
   cli/demo_command.cpp
   cli/sim_command.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/grid.h"
+#include "port_posix/output/printable.h"
 
 namespace safepath::posix {
 
@@ -20,8 +21,9 @@ class Arguments {
   bool value_of(const std::string& option, std::string& out);
 
   const std::string& error() const { return error_; }
+  // The message may quote what the user typed: it is kept printable and short.
   void fail(const std::string& message) {
-    if (error_.empty()) error_ = message;
+    if (error_.empty()) error_ = printable(message, 300);
   }
 
  private:

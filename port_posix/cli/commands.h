@@ -6,6 +6,7 @@ namespace safepath::posix {
 constexpr int kExitOk = 0;
 constexpr int kExitNoPath = 1;  // no path / goal not reached
 constexpr int kExitUsage = 2;   // bad usage, parameters or input file
+constexpr int kExitLink = 3;    // run: no robot answered, robot refused, or the link stayed down
 
 int run_plan_command(int argc, char** argv);
 int run_bench_command(int argc, char** argv);

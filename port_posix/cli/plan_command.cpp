@@ -13,6 +13,7 @@
 #include "port_posix/output/field_svg.h"
 #include "port_posix/output/field_text.h"
 #include "port_posix/output/json_writer.h"
+#include "port_posix/output/printable.h"
 
 namespace safepath::posix {
 namespace {
@@ -181,6 +182,14 @@ int run_plan_command(int argc, char** argv) {
   if (!loaded.ok) {
     std::fprintf(stderr, "safepath plan: %s\n", loaded.error.c_str());
     return kExitUsage;
+  }
+  const GridMap& map = loaded.map;
+  for (const auto& [name, c] : {std::pair<const char*, Cell>{"start", o.query.start}, std::pair<const char*, Cell>{"goal", o.query.goal}}) {
+    if (c.x < 0 || c.y < 0 || c.x >= map.width || c.y >= map.height) {
+      return usage_error(std::string(name) + " " + cell_text(c.x, c.y) + " lies outside the " + std::to_string(map.width) + "x" +
+                         std::to_string(map.height) + " map (cells 0.." + std::to_string(map.width - 1) + ", 0.." +
+                         std::to_string(map.height - 1) + ")");
+    }
   }
   return with_planner_for(loaded.map.width, loaded.map.height,
                           [&](auto& planner) { return plan_on(planner, loaded.map, o); });

@@ -43,6 +43,8 @@ void print_sim_help(std::FILE* out) {
                "                     with the real port, for scripts to read.\n"
                "  --pty              serve on a pseudo-terminal instead; its path is printed\n"
                "  --answer-config    reply to CONFIG requests (ARIA works either way)\n"
+               "  --robot NAME       the robot type reported in SYNC2 and simulated: p2dx (default),\n"
+               "                     p2de or p2at\n"
                "  --seed N           seed of the sonar noise (default 1): same seed, same readings\n"
                "  --handshake-timeout S  drop a TCP client that has not sent OPEN within S seconds\n"
                "                     (default 10)\n"
@@ -157,6 +159,14 @@ int run_sim_command(int argc, char** argv) {
       use_pty = true;
     } else if (option == "--answer-config") {
       config.answer_config = true;
+    } else if (option == "--robot") {
+      if (!args.value_of(option, value)) break;
+      const hal::p2os::RobotParams* robot = hal::p2os::find_robot(value.c_str());
+      if (!robot || value.size() > 16) {
+        args.fail("--robot needs p2dx, p2de or p2at");
+      } else {
+        config.robot = robot;
+      }
     } else if (option == "--seed") {
       unsigned long seed = 0;
       if (!args.value_of(option, value)) break;

@@ -25,7 +25,9 @@ struct TickRecord {
 template <int W, int H>
 class RobotFirmware {
  public:
-  RobotFirmware(hal::SerialPort& port, const NavigatorConfig& config) : loop_(port, hal::p2os::kP2dx) {
+  RobotFirmware(hal::SerialPort& port, const NavigatorConfig& config, const hal::p2os::RobotParams& robot = hal::p2os::kP2dx,
+                hal::p2os::RobotMatch match = hal::p2os::RobotMatch::same_subclass)
+      : loop_(port, robot, match) {
     check_ = loop_.configure(config);
   }
   ParamCheck params_check() const { return check_; }

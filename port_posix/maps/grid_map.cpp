@@ -1,5 +1,7 @@
 #include "port_posix/maps/grid_map.h"
 
+#include "port_posix/output/printable.h"
+
 #include <cctype>
 #include <cstdio>
 #include <fstream>
@@ -61,8 +63,8 @@ MapLoadResult parse_movingai(const std::string& content, const MapLoadOptions& o
   int height = 0;
   int width = 0;
   constexpr int kSanity = 1 << 20;
-  if (!parse_positive_int(height_text, kSanity, height)) return failure("MovingAI map: bad height '" + height_text + "'");
-  if (!parse_positive_int(width_text, kSanity, width)) return failure("MovingAI map: bad width '" + width_text + "'");
+  if (!parse_positive_int(height_text, kSanity, height)) return failure("MovingAI map: bad height '" + printable(height_text, 32) + "'");
+  if (!parse_positive_int(width_text, kSanity, width)) return failure("MovingAI map: bad width '" + printable(width_text, 32) + "'");
   if (width > options.max_width || height > options.max_height) return failure(size_limit_message(width, height, options));
   std::string line;
   if (!std::getline(in, line)) return failure("MovingAI map: missing 'map' line");
@@ -164,16 +166,16 @@ MapLoadResult parse_map_text(const std::string& content, const MapLoadOptions& o
 
 MapLoadResult load_map_file(const std::string& path, const MapLoadOptions& options) {
   std::ifstream file(path, std::ios::binary);
-  if (!file) return failure("cannot open map file '" + path + "'");
+  if (!file) return failure("cannot open map file '" + printable(path, 200) + "'");
   std::string content;
   char buffer[1 << 16];
   while (file.read(buffer, sizeof buffer) || file.gcount() > 0) {
     content.append(buffer, static_cast<std::size_t>(file.gcount()));
-    if (content.size() > kMaxFileBytes) return failure("map file '" + path + "' is larger than 64 MiB");
+    if (content.size() > kMaxFileBytes) return failure("map file '" + printable(path, 200) + "' is larger than 64 MiB");
   }
-  if (file.bad()) return failure("error reading map file '" + path + "'");
+  if (file.bad()) return failure("error reading map file '" + printable(path, 200) + "'");
   MapLoadResult result = parse_map_text(content, options);
-  if (!result.ok) result.error = path + ": " + result.error;
+  if (!result.ok) result.error = printable(path, 200) + ": " + result.error;
   return result;
 }
 
