@@ -336,6 +336,9 @@ class P2osClient final : public Sonar, public Drive {
     const double max_turn = turn_rad / params_.angle_conv_rad;
     const bool plausible = odometry_.update(sip, static_cast<std::int32_t>(max_step < 16384.0 ? max_step : 16384.0),
                                             static_cast<std::int32_t>(max_turn < 2048.0 ? max_turn : 2048.0));
+    // A SIP whose odometry is impossible is likely a corrupted packet that
+    // passed the 16-bit checksum: none of its fields is believed.
+    if (!plausible) return false;
     // Deltas in the robot's encoder axes, turned into the frame of its pose
     // at the first SIP (x forward, y left).
     const double dx = static_cast<double>(odometry_.x_units()) * params_.dist_conv_mm;
@@ -346,10 +349,14 @@ class P2osClient final : public Sonar, public Drive {
     drive_.odometry.theta_deg = static_cast<double>(odometry_.theta_units()) * params_.angle_conv_rad * 57.29577951308232;
     drive_.left_mm_s = sip.left_mm_s;
     drive_.right_mm_s = sip.right_mm_s;
-    drive_.left_stalled = (sip.stall_bumpers & 0x0001u) != 0;
-    drive_.right_stalled = (sip.stall_bumpers & 0x0100u) != 0;
-    drive_.rear_bumpers = static_cast<std::uint8_t>((sip.stall_bumpers >> 1) & 0x7Fu);
-    drive_.front_bumpers = static_cast<std::uint8_t>((sip.stall_bumpers >> 9) & 0x7Fu);
+    // A contact shows in two SIPs in a row (a stalled robot stays stalled):
+    // one SIP alone may be a corrupted packet the checksum let through.
+    const std::uint16_t contact = static_cast<std::uint16_t>(sip.stall_bumpers & previous_stall_bumpers_);
+    previous_stall_bumpers_ = sip.stall_bumpers;
+    drive_.left_stalled = (contact & 0x0001u) != 0;
+    drive_.right_stalled = (contact & 0x0100u) != 0;
+    drive_.rear_bumpers = static_cast<std::uint8_t>((contact >> 1) & 0x7Fu);
+    drive_.front_bumpers = static_cast<std::uint8_t>((contact >> 9) & 0x7Fu);
     drive_.motors_enabled = (sip.flags & 0x0001u) != 0;
     drive_.time_us = now_us;
     for (std::size_t k = 0; k < sip.reading_count; ++k) {
@@ -464,6 +471,7 @@ class P2osClient final : public Sonar, public Drive {
   bool reconnecting_ = false;
   bool port_closed_ = false;
   bool ever_connected_ = false;
+  std::uint16_t previous_stall_bumpers_ = 0;
   std::int16_t wanted_translation_ = 0;
   std::int16_t wanted_rotation_ = 0;
   std::int16_t sent_translation_ = 0;

@@ -96,3 +96,129 @@ TEST_CASE("Client handshake: no reply within 1 s restarts at SYNC0, a SIP during
   CHECK(sent[0].type == 0);
   CHECK(client.link_state() == LinkState::syncing);
 }
+
+namespace {
+
+// Runs the handshake against a scripted robot up to the first SIP.
+void connect_scripted(posix::MemorySerialPair& link, P2osClient& client, std::uint64_t& now) {
+  client.connect(now);
+  for (std::uint8_t step = 0; step < 3; ++step) {
+    PacketWriter echo(step);
+    if (step == 2) echo.c_string("robot").c_string("Pioneer").c_string("p2dx");
+    robot_sends(link, echo);
+    now += 100000;
+    client.tick(now);
+  }
+  Sip sip;
+  PacketWriter w(0);
+  encode_sip(sip, w);
+  robot_sends(link, w);
+  now += 100000;
+  client.tick(now);
+  sent_by_client(link);
+}
+
+}  // namespace
+
+TEST_CASE("An odometry step faster than the robot can drive is discarded and stops the robot; repeated, it refuses",
+          "[hal][p2os][client]") {
+  posix::MemorySerialPair link;
+  P2osClient client(link.a, kP2dx);
+  std::uint64_t now = 0;
+  connect_scripted(link, client, now);
+  REQUIRE(client.link_state() == LinkState::connected);
+  Sip sip;
+  // 100 mm per SIP: plausible, taken as motion.
+  for (int k = 1; k <= 3; ++k) {
+    sip.x_raw = static_cast<std::uint16_t>(std::lround(100.0 * k / kP2dx.dist_conv_mm));
+    PacketWriter w(0);
+    encode_sip(sip, w);
+    robot_sends(link, w);
+    now += 100000;
+    client.tick(now);
+  }
+  CHECK(client.state().odometry.x_mm == Approx(300.0).margin(1.0));
+  CHECK(client.odometry_faults() == 0);
+  sent_by_client(link);
+  // A 3.4 m jump in one SIP period.
+  sip.x_raw = static_cast<std::uint16_t>(std::lround(3700.0 / kP2dx.dist_conv_mm));
+  PacketWriter jump(0);
+  encode_sip(sip, jump);
+  robot_sends(link, jump);
+  now += 100000;
+  client.tick(now);
+  CHECK(client.odometry_faults() == 1);
+  CHECK(client.state().odometry.x_mm == Approx(300.0).margin(1.0));  // the jump is not motion
+  CHECK(client.link_state() == LinkState::recovering);
+  bool estop = false;
+  for (const auto& p : sent_by_client(link)) estop = estop || p.type == command::kEStop;
+  CHECK(estop);
+  // The pose re-synced: the next small step counts from the new raw value.
+  sip.x_raw = static_cast<std::uint16_t>(sip.x_raw + std::lround(50.0 / kP2dx.dist_conv_mm));
+  PacketWriter after(0);
+  encode_sip(sip, after);
+  robot_sends(link, after);
+  now += 100000;
+  client.tick(now);
+  CHECK(client.state().odometry.x_mm == Approx(350.0).margin(1.0));
+  CHECK(client.link_state() == LinkState::connected);  // standing SIP: driven again
+  // Jumps again and again: refused for good.
+  for (int k = 0; k < 5; ++k) {
+    sip.x_raw = static_cast<std::uint16_t>((sip.x_raw + 4000) & 0x7FFF);
+    PacketWriter w(0);
+    encode_sip(sip, w);
+    robot_sends(link, w);
+    now += 100000;
+    client.tick(now);
+  }
+  CHECK(client.link_state() == LinkState::refused);
+  CHECK(client.refusal() == Refusal::odometry_implausible);
+  CHECK(client.set_velocity(100, 0) == hal::DriveStatus::not_connected);
+}
+
+TEST_CASE("A closed port ends the link at once and the next handshake starts on the next tick", "[hal][p2os][client]") {
+  struct ClosingPort final : hal::SerialPort {
+    posix::MemorySerialPair& link;
+    bool closed = false;
+    explicit ClosingPort(posix::MemorySerialPair& l) : link(l) {}
+    hal::SerialResult read(std::uint8_t* b, std::size_t n) override {
+      if (closed) {
+        closed = false;  // reported once, as a reopening port does
+        return {hal::SerialStatus::closed, 0};
+      }
+      return link.a.read(b, n);
+    }
+    hal::SerialResult write(const std::uint8_t* d, std::size_t n) override { return link.a.write(d, n); }
+  };
+  posix::MemorySerialPair link;
+  ClosingPort port(link);
+  P2osClient client(port, kP2dx);
+  std::uint64_t now = 0;
+  client.connect(now);
+  for (std::uint8_t step = 0; step < 3; ++step) {
+    PacketWriter echo(step);
+    if (step == 2) echo.c_string("robot").c_string("Pioneer").c_string("p2dx");
+    robot_sends(link, echo);
+    now += 100000;
+    client.tick(now);
+  }
+  Sip sip;
+  PacketWriter w(0);
+  encode_sip(sip, w);
+  robot_sends(link, w);
+  now += 100000;
+  client.tick(now);
+  REQUIRE(client.link_state() == LinkState::connected);
+  sent_by_client(link);
+  port.closed = true;
+  now += 100000;
+  client.tick(now);
+  CHECK(client.link_state() == LinkState::link_lost);
+  now += 100000;
+  client.tick(now);
+  CHECK(client.link_state() == LinkState::syncing);
+  const auto sent = sent_by_client(link);
+  REQUIRE(sent.size() >= 2);
+  CHECK(sent[sent.size() - 2].type == command::kEStop);
+  CHECK(sent.back().type == 0);  // SYNC0
+}

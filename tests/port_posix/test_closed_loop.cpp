@@ -120,3 +120,38 @@ TEST_CASE("Real time: the loop holds its 0.1 s period", "[posix][closed_loop][re
   CHECK(r.overruns == 0);
   CHECK(r.period_jitter_us_max < 20000.0);  // a shared 2-core machine: deadlines met within 20 ms
 }
+
+TEST_CASE("Link fault matrix on the office run: goal reached or a clear stop, no contact, the robot stopped at every cut",
+          "[posix][closed_loop][link]") {
+  const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
+  REQUIRE(office.ok);
+  const char* specs[] = {"corrupt=0.001", "corrupt=0.01", "corrupt=0.05,seed=2", "cut-rx=20+2", "cut-rx=20+10",
+                         "cut=20+2",      "cut=20+10",    "corrupt=0.01,drop=0.002,dup=0.002,burst=0.0005,jitter-ms=30,cut-rx=15+2,seed=5"};
+  for (const char* spec : specs) {
+    INFO(spec);
+    ExperimentOptions options;
+    options.legs = 1;
+    options.leg_time_limit_s = 240.0;
+    REQUIRE(parse_link_faults(spec, options.link_faults).empty());
+    const ExperimentReport r = run_experiment(office.map, {5, 5}, {88, 78}, options);
+    INFO("status " << r.status << ", bad packets " << r.bad_packets << ", link losses " << r.link_losses);
+    CHECK(r.collisions == 0);
+    // Reached, or stopped and saying why (the link, the time limit): never a fault.
+    CHECK((r.status == "reached" || r.status == "time_limit"));
+    if (options.link_faults.corrupt_rate > 0) CHECK(r.bad_packets > 0);
+    if (options.link_faults.corrupt_rate <= 0.01) CHECK(r.status == "reached");
+    REQUIRE(r.cuts.size() == options.link_faults.cuts.size());
+    for (const CutReport& c : r.cuts) {
+      INFO("cut " << to_string(c.cut.direction) << " at " << c.cut.start_s << " s: stop " << c.stop_command_latency_s
+                  << " s, standing " << c.standing_latency_s << " s");
+      CHECK(c.stop_command_latency_s >= 0.0);
+      CHECK(c.stop_command_latency_s <= 0.5);
+      CHECK(c.motion_commands == 0);
+      CHECK(c.standing_latency_s >= 0.0);
+      // One way, the stop arrives and E_STOP halts at once; both ways, only
+      // the robot's own 2 s watchdog can stop it, with its deceleration ramp
+      // (250 mm/s at 300 mm/s^2: 0.83 s).
+      CHECK(c.standing_latency_s <= (c.cut.direction == CutDirection::from_robot ? 1.0 : 3.0));
+    }
+  }
+}

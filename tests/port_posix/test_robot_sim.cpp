@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <deque>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -244,4 +245,166 @@ TEST_CASE("Client commands VEL2, E_STOP and SETO reach the simulated robot", "[p
   rig.client.reset_odometry(rig.now_us);  // SETO: the robot's encoders restart here
   rig.run_for(500000);
   CHECK(std::hypot(rig.client.state().odometry.x_mm, rig.client.state().odometry.y_mm) < 1.0);
+}
+
+namespace {
+
+// What the client sent, parsed, since the last call.
+std::vector<hal::p2os::Packet> client_packets(std::deque<std::uint8_t>& bytes) {
+  std::vector<hal::p2os::Packet> out;
+  PacketParser parser;
+  for (std::uint8_t b : bytes)
+    if (parser.feed(b, 0) == PacketParser::Result::packet) out.push_back(parser.packet());
+  return out;
+}
+
+bool is_motion(const hal::p2os::Packet& p) {
+  namespace cmd = hal::p2os::command;
+  std::int32_t arg = 0;
+  const bool has = p.int_argument(arg);
+  if (p.type == cmd::kMove || p.type == cmd::kHead || p.type == cmd::kDHead || p.type == cmd::kDCHead) return true;
+  return (p.type == cmd::kVel || p.type == cmd::kRVel || p.type == cmd::kVel2 || p.type == cmd::kRotate) && has && arg != 0;
+}
+
+}  // namespace
+
+TEST_CASE("One-way link loss: the client sends E_STOP within 0.5 s of the last SIP, never PULSE or motion while down, "
+          "and drives again only after a SIP shows the robot standing", "[posix][sim][p2os][link]") {
+  namespace cmd = hal::p2os::command;
+  Rig rig;
+  rig.client.connect(0);
+  rig.run_for(1000000);
+  REQUIRE(rig.client.link_state() == hal::p2os::LinkState::connected);
+  (void)rig.client.set_velocity(250, 10);
+  rig.run_for(3000000);
+  REQUIRE(rig.sim.speed_mm_s() > 200.0);
+  // SIPs stop reaching the client; the robot still hears it.
+  std::uint64_t last_sip_us = rig.client.last_sip_us();
+  std::uint64_t first_stop_us = 0, standing_us = 0;
+  bool pulse_or_motion = false;
+  for (int step = 0; step < 150; ++step) {  // 1.5 s: less than the reconnect delay
+    rig.now_us += 10000;
+    std::vector<std::uint8_t> in(rig.link.a_to_b->begin(), rig.link.a_to_b->end());
+    for (const auto& p : client_packets(*rig.link.a_to_b)) {
+      if (p.type == cmd::kEStop && first_stop_us == 0) first_stop_us = rig.now_us;
+      // Before it notices the loss the client may still resend its command;
+      // after its first stop, nothing may move the robot or feed its watchdog.
+      if (p.type == cmd::kPulse || (first_stop_us != 0 && is_motion(p))) pulse_or_motion = true;
+    }
+    rig.link.a_to_b->clear();
+    rig.sim.receive(in.data(), in.size(), rig.now_us);
+    rig.sim.advance(rig.now_us);
+    rig.sim.outgoing().clear();  // the cut
+    if (step % 10 == 0) rig.client.tick(rig.now_us);  // the firmware's 0.1 s tick
+    if (standing_us == 0 && rig.sim.speed_mm_s() == 0.0 && rig.sim.turn_rate_deg_s() == 0.0) standing_us = rig.now_us;
+  }
+  CHECK(rig.client.link_state() == hal::p2os::LinkState::link_lost);
+  CHECK(rig.client.link_losses() == 1);
+  REQUIRE(first_stop_us > 0);
+  CHECK(first_stop_us - last_sip_us <= 500000);
+  REQUIRE(standing_us > 0);
+  CHECK(standing_us - last_sip_us <= 1000000);
+  CHECK_FALSE(pulse_or_motion);
+  CHECK(rig.sim.watchdog_trips() == 0);  // the robot heard the stops: it was stopped, not left to its watchdog
+  // SIPs come back while the robot stands: connected again, with a zero command.
+  rig.run_for(500000);
+  CHECK(rig.client.link_state() == hal::p2os::LinkState::connected);
+  CHECK(rig.sim.speed_mm_s() == 0.0);
+  CHECK(rig.client.set_velocity(100, 0) == hal::DriveStatus::ok);
+  rig.run_for(1000000);
+  CHECK(rig.sim.speed_mm_s() > 50.0);
+}
+
+TEST_CASE("While SIPs show the robot still moving, the client keeps stopping it and does not reconnect the drive",
+          "[posix][sim][p2os][link]") {
+  Rig rig;
+  rig.client.connect(0);
+  rig.run_for(1000000);
+  (void)rig.client.set_velocity(250, 0);
+  rig.run_for(3000000);
+  // Two-way cut for 1 s: the robot keeps driving (its watchdog is 2 s).
+  for (int i = 0; i < 100; ++i) {
+    rig.now_us += 10000;
+    rig.link.a_to_b->clear();
+    rig.sim.advance(rig.now_us);
+    rig.sim.outgoing().clear();
+    rig.client.tick(rig.now_us);
+  }
+  REQUIRE(rig.client.link_state() == hal::p2os::LinkState::link_lost);
+  CHECK(rig.sim.speed_mm_s() > 200.0);
+  // Back: the first SIPs still show motion, so the client is recovering
+  // (stopping), not connected, until the robot stands.
+  bool saw_recovering = false;
+  for (int i = 0; i < 100; ++i) {
+    rig.run_for(10000);
+    if (rig.client.link_state() == hal::p2os::LinkState::recovering) saw_recovering = true;
+    if (rig.client.link_state() == hal::p2os::LinkState::connected) {
+      CHECK(std::abs(rig.client.state().left_mm_s) <= 10);
+      CHECK(std::abs(rig.client.state().right_mm_s) <= 10);
+      break;
+    }
+    CHECK(rig.client.set_velocity(250, 0) == hal::DriveStatus::not_connected);
+  }
+  CHECK(saw_recovering);
+  CHECK(rig.client.link_state() == hal::p2os::LinkState::connected);
+}
+
+TEST_CASE("After 2 s without SIPs the client handshakes again, with E_STOP before each SYNC0", "[posix][sim][p2os][link]") {
+  namespace cmd = hal::p2os::command;
+  Rig rig;
+  rig.client.connect(0);
+  rig.run_for(1000000);
+  REQUIRE(rig.client.link_state() == hal::p2os::LinkState::connected);
+  bool estop_then_sync0 = false;
+  std::uint8_t previous = 0xFF;
+  for (int i = 0; i < 300; ++i) {  // 3 s of silence from the robot
+    rig.now_us += 10000;
+    rig.sim.advance(rig.now_us);
+    rig.sim.outgoing().clear();
+    rig.client.tick(rig.now_us);
+    for (const auto& p : client_packets(*rig.link.a_to_b)) {
+      if (p.type == cmd::kPulse && !p.has_argument() && previous == cmd::kEStop) estop_then_sync0 = true;
+      previous = p.type;
+    }
+    rig.link.a_to_b->clear();
+  }
+  CHECK(rig.client.link_state() == hal::p2os::LinkState::syncing);
+  CHECK(estop_then_sync0);
+  rig.run_for(3000000);  // the robot answers again: the stale open robot is closed and reopened
+  CHECK(rig.client.link_state() == hal::p2os::LinkState::connected);
+  CHECK(rig.client.handshake_rounds() >= 2);
+}
+
+TEST_CASE("A robot whose SYNC2 subclass is not the client's is refused unless the caller accepts any",
+          "[posix][sim][p2os][link]") {
+  namespace cmd = hal::p2os::command;
+  for (const bool accept_any : {false, true}) {
+    const GridMap world = open_room();
+    SimConfig config;
+    config.robot = &hal::p2os::kP2at;
+    RobotSim sim(world, config, {5.0, 5.0, 0.0});
+    MemorySerialPair link;
+    hal::p2os::P2osClient client(link.a, hal::p2os::kP2dx, accept_any ? hal::p2os::RobotMatch::any : hal::p2os::RobotMatch::same_subclass);
+    client.connect(0);
+    bool enabled = false;
+    for (std::uint64_t t = 10000; t <= 2000000; t += 10000) {
+      for (const auto& p : client_packets(*link.a_to_b)) enabled = enabled || p.type == cmd::kEnable;
+      std::vector<std::uint8_t> in(link.a_to_b->begin(), link.a_to_b->end());
+      link.a_to_b->clear();
+      sim.receive(in.data(), in.size(), t);
+      sim.advance(t);
+      link.b_to_a->insert(link.b_to_a->end(), sim.outgoing().begin(), sim.outgoing().end());
+      sim.outgoing().clear();
+      client.tick(t);
+    }
+    CHECK(std::string(client.robot_subclass()) == "p2at");
+    if (accept_any) {
+      CHECK(client.link_state() == hal::p2os::LinkState::connected);
+    } else {
+      CHECK(client.link_state() == hal::p2os::LinkState::refused);
+      CHECK(client.refusal() == hal::p2os::Refusal::unknown_robot);
+      CHECK_FALSE(enabled);
+      CHECK(sim.link() == RobotSim::Link::waiting);  // the client closed it
+    }
+  }
 }
