@@ -120,7 +120,7 @@ void connect_scripted(posix::MemorySerialPair& link, P2osClient& client, std::ui
 
 }  // namespace
 
-TEST_CASE("An odometry step faster than the robot can drive is discarded and stops the robot; repeated, it refuses",
+TEST_CASE("An odometry step faster than the robot can drive is discarded and stops the robot, and repeated jumps refuse the robot",
           "[hal][p2os][client]") {
   posix::MemorySerialPair link;
   P2osClient client(link.a, kP2dx);
