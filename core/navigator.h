@@ -15,6 +15,7 @@
 #include "core/occupancy_grid.h"
 #include "core/planner.h"
 #include "core/robot_data.h"
+#include "core/sonar_health.h"
 
 namespace safepath {
 
@@ -50,6 +51,7 @@ struct NavigatorConfig {
   double forget_radius_m = 1.0;
   HimmConfig himm{};
   FollowerConfig follower{};
+  SonarHealthConfig sonar_health{};
   HnnParams hnn{};                  // robot_radius_cells is set from robot_radius_mm
   // 2 sweeps per decision over the cells up to 4 BFS classes beyond the
   // robot's (planner.h, "Bounded sweeps": the full CDTGSIM's path whenever
@@ -81,6 +83,7 @@ struct NavigatorOutput {
   PlanStatus plan_status = PlanStatus::no_path;
   std::uint32_t sweeps = 0;
   std::size_t cells_changed = 0;  // map cells that flipped this tick
+  std::uint32_t dead_discs = 0;   // discs ignored as stuck (bit k: disc k)
 };
 
 // PlannerT: the planner's memory layout and capacities; microcontroller
@@ -97,6 +100,7 @@ class Navigator {
     config_ = config;
     config_.hnn.robot_radius_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
     himm_ = HimmGrid<W, H>(config.himm);
+    sonar_health_.configure(config.sonar_health);
     for (int part = 0; part < 2; ++part) {
       const double flank = config_.beam_flank_rad * (part + 1) / 2.0;
       flank_cos_[part] = std::cos(flank);
@@ -133,6 +137,7 @@ class Navigator {
     }
     if (state_ == NavigatorState::link_lost) state_ = NavigatorState::navigating;
     out.cells_changed = map_readings(in);
+    out.dead_discs = sonar_health_.dead_mask();
     if (state_ == NavigatorState::navigating && contact(in.drive)) state_ = NavigatorState::fault;
     if (state_ != NavigatorState::navigating) {
       out.state = state_;
@@ -147,7 +152,8 @@ class Navigator {
   const GridPose& pose() const { return pose_; }
   const PlannerT& planner() const { return planner_; }
   const HimmGrid<W, H>& himm() const { return himm_; }
-  // Smallest recent range of the discs facing within 35 degrees of forward.
+  const SonarHealth<kMaxDiscs>& sonar_health() const { return sonar_health_; }
+  // Smallest recent range of the live discs facing within 35 degrees of forward.
   double free_ahead_mm() const {
     double free_mm = 5000.0;
     for (std::size_t d = 0; d < mount_count_ && d < kMaxDiscs; ++d) {
@@ -182,6 +188,12 @@ class Navigator {
       const SonarReading& r = in.readings[k];
       if (!r.valid || r.disc >= in.mount_count || r.disc >= kMaxDiscs) continue;
       const SonarMount& m = in.mounts[r.disc];
+      sonar_health_.observe(r.disc, r.range_mm, r.range_mm >= config_.sonar_health.no_echo_mm, in.now_us, pose_.x_m, pose_.y_m,
+                            pose_.heading_rad);
+      if (sonar_health_.dead(r.disc)) {
+        last_range_mm_[r.disc] = 5000.0;  // nothing known ahead from it
+        continue;
+      }
       last_range_mm_[r.disc] = r.range_mm;
       const double sx = pose_.x_m + (m.x_mm * fx + m.y_mm * lx) * 1e-3;
       const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
@@ -280,6 +292,7 @@ class Navigator {
   NavigatorConfig config_{};
   PlannerT planner_;
   HimmGrid<W, H> himm_;
+  SonarHealth<kMaxDiscs> sonar_health_;
   GridPose origin_{};
   GridPose pose_{};
   Cell goal_{0, 0};

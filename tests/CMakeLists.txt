@@ -18,6 +18,7 @@ add_executable(safepath_tests
   port_posix/test_closed_loop.cpp
   core/test_occupancy_grid.cpp
   core/test_follower.cpp
+  core/test_sonar_health.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                   SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")

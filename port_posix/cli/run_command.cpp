@@ -90,6 +90,7 @@ int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& co
   NavigatorState state = NavigatorState::navigating;
   hal::p2os::LinkState last_link = hal::p2os::LinkState::disconnected;
   double down_since_s = 0.0;
+  std::uint32_t dead_discs = 0;
   int code = kExitNoPath;
   std::string reason;
   while (!g_stop_requested) {
@@ -105,6 +106,16 @@ int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& co
       std::fprintf(stderr, "safepath run: %.1f s: link %s\n", now_s, hal::p2os::to_string(r.link));
       if (last_link == hal::p2os::LinkState::connected) down_since_s = now_s;
       last_link = r.link;
+    }
+    if (r.output.dead_discs != dead_discs) {
+      for (int d = 0; d < 32; ++d) {
+        const std::uint32_t bit = std::uint32_t{1} << d;
+        if ((r.output.dead_discs ^ dead_discs) & bit) {
+          std::fprintf(stderr, "safepath run: %.1f s: sonar disc %d %s\n", now_s, d,
+                       (r.output.dead_discs & bit) ? "is stuck: marked dead and ignored" : "reads again: back in use");
+        }
+      }
+      dead_discs = r.output.dead_discs;
     }
     state = r.output.state;
     ++tick;

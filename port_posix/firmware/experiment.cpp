@@ -46,6 +46,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   SimConfig sim_config;
   sim_config.resolution_m = res;
   sim_config.seed = o.sim_seed;
+  sim_config.stuck_disc = o.stuck_disc;
+  sim_config.stuck_range_mm = o.stuck_range_mm;
   const TruePose start_pose{(start.x + 0.5) * res, world.height * res - (start.y + 0.5) * res, 0.0};
   RobotSim sim(world, sim_config, start_pose);
   MonotonicClock wall;
@@ -126,6 +128,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     // Firmware side: one 0.1 s tick.
     const TickRecord r = firmware->tick(sim_us);
     ++report.ticks;
+    report.dead_discs = r.output.dead_discs;
     tick_us.push_back(r.compute_us);
     if (o.realtime && clock.now_us() > t0 + sim_us + kTickPeriodUs) ++report.overruns;
     if (csv) {

@@ -24,6 +24,8 @@ struct ExperimentOptions {
   NavigatorConfig navigator{};
   std::string csv_path;              // per-tick telemetry, empty: none
   std::uint32_t sim_seed = 1;        // the simulator's sonar noise
+  int stuck_disc = -1;               // a sonar disc that always reads stuck_range_mm (-1: none)
+  double stuck_range_mm = 0.0;
   LinkFaultSpec link_faults{};       // injected between firmware and robot (none by default)
 };
 
@@ -66,6 +68,7 @@ struct ExperimentReport {
   std::uint32_t odometry_faults = 0;
   LinkFaultStats link_stats{};
   std::vector<CutReport> cuts;
+  std::uint32_t dead_discs = 0;       // discs the navigator ignored as stuck, at the end
 };
 
 ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& options);

@@ -418,7 +418,8 @@ void RobotSim::fire_sonar(std::uint64_t) {
     double nearest = config_.sonar_max_range_mm * 1e-3;
     const double half = config_.sonar_beam_deg * 0.5 * kPi / 180.0;
     for (int k = -2; k <= 2; ++k) nearest = std::min(nearest, cast_ray(sx, sy, axis + half * k / 2.0, half * k / 2.0));
-    const double mm = std::clamp(nearest * 1000.0 + noise(rng_), 0.0, config_.sonar_max_range_mm);
+    double mm = std::clamp(nearest * 1000.0 + noise(rng_), 0.0, config_.sonar_max_range_mm);
+    if (static_cast<int>(disc) == config_.stuck_disc) mm = config_.stuck_range_mm;
     const auto raw = static_cast<std::uint16_t>(std::lround(mm / robot.range_conv_mm));
     if (pending_readings_.size() >= hal::p2os::kMaxSipReadings) pending_readings_.erase(pending_readings_.begin());
     pending_readings_.push_back({static_cast<std::uint8_t>(disc), raw});

@@ -36,6 +36,8 @@ struct SimConfig {
   double max_trans_mm_s = 2200.0;
   double max_rot_deg_s = 500.0;
   std::uint32_t seed = 1;
+  int stuck_disc = -1;            // a broken transducer for tests: this disc always reads stuck_range_mm
+  double stuck_range_mm = 0.0;
 };
 
 // Ground truth, in the world frame: metres, X east (map column), Y north,

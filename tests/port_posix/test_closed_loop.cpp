@@ -155,3 +155,20 @@ TEST_CASE("Link fault matrix on the office run: goal reached or a clear stop, no
     }
   }
 }
+
+TEST_CASE("A front sonar stuck at 0 mm is marked dead and the robot still reaches its goal", "[posix][closed_loop]") {
+  const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
+  REQUIRE(office.ok);
+  for (const double stuck_mm : {0.0, 640.0}) {
+    INFO("disc 3 stuck at " << stuck_mm << " mm");
+    ExperimentOptions options;
+    options.legs = 1;
+    options.leg_time_limit_s = 300.0;
+    options.stuck_disc = 3;
+    options.stuck_range_mm = stuck_mm;
+    const ExperimentReport r = run_experiment(office.map, {5, 5}, {88, 78}, options);
+    CHECK(r.status == "reached");
+    CHECK(r.collisions == 0);
+    CHECK(r.dead_discs == (1u << 3));
+  }
+}
