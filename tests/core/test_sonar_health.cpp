@@ -21,7 +21,7 @@ TEST_CASE("A disc stuck below the blanking distance is dead after 2 s, standing 
   CHECK_FALSE(health.dead(3));
 }
 
-TEST_CASE("A constant echo while the robot turns 45 degrees or drives 0.5 m is a stuck disc; standing still it is not",
+TEST_CASE("A constant echo while the robot turns 45 degrees or drives 0.5 m is a stuck disc, standing still it is not",
           "[core][sonar_health]") {
   for (const int motion : {0, 1, 2}) {
     SonarHealth<16> health;
