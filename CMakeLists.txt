@@ -10,6 +10,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SAFEPATH_BUILD_TESTS "Build the host test suite (needs Debian's catch2)" ON)
 option(SAFEPATH_REQUIRE_TESTS "Fail configuration when Catch2 is missing" OFF)
 option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
+option(SAFEPATH_FUZZ "Build the libFuzzer harnesses (Clang; the fuzz preset)" OFF)
 
 # Host builds run where they are built (the CLI, the tests, the benchmarks),
 # so they use the build machine's instruction set: the sweep's four-lane
@@ -24,6 +25,12 @@ if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
     add_compile_options(-march=${SAFEPATH_HOST_ARCH})
   endif()
 endif()
+
+# No floating-point contraction anywhere (GCC's ISO mode already does
+# this; Clang 14 contracts within expressions by default): the generated
+# worlds, the simulator and the planner give the same numbers with either
+# compiler.
+add_compile_options(-ffp-contract=off)
 
 set(SAFEPATH_WARNINGS -Wall -Wextra -Wpedantic -Werror -Wshadow -Wconversion -Wno-sign-conversion)
 if(SAFEPATH_SANITIZE)
@@ -57,6 +64,11 @@ target_link_libraries(safepath_core_freestanding_check PRIVATE safepath_core)
 target_compile_options(safepath_core_freestanding_check PRIVATE -fno-exceptions -fno-rtti)
 
 add_subdirectory(port_posix)
+
+if(SAFEPATH_FUZZ)
+  include(CTest)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SAFEPATH_BUILD_TESTS)
   find_package(Catch2 2 QUIET)

@@ -1,4 +1,4 @@
-// Four-lane float and int32 vectors (GCC/Clang vector extensions). On hosts
+// Four-lane float and int32 vectors (GCC >= 12 and Clang vector extensions). On hosts
 // with SIMD they become SSE/NEON instructions; on a Cortex-M without SIMD
 // the compiler lowers them to the same scalar operations in lane order, so
 // results are bit-identical everywhere (no FMA contraction: -ffp-contract=off).
@@ -25,9 +25,9 @@ inline I4 load(const std::int32_t* p) {
 inline I4 max(I4 a, I4 b) { return a > b ? a : b; }
 inline I4 min(I4 a, I4 b) { return a < b ? a : b; }
 inline std::int32_t horizontal_max(I4 v) {
-  const I4 swapped_halves = __builtin_shuffle(v, I4{2, 3, 0, 1});
+  const I4 swapped_halves = __builtin_shufflevector(v, v, 2, 3, 0, 1);
   const I4 m = max(v, swapped_halves);
-  const I4 swapped_pairs = __builtin_shuffle(m, I4{1, 0, 3, 2});
+  const I4 swapped_pairs = __builtin_shufflevector(m, m, 1, 0, 3, 2);
   return max(m, swapped_pairs)[0];
 }
 // (v0 + v2) + (v1 + v3): a fixed order, the same on every target.

@@ -48,7 +48,7 @@ class SonarHealth {
     Disc& d = discs_[disc];
     const bool same = d.have_run && std::fabs(range_mm - d.run_range_mm) <= kStuckToleranceMm;
     if (d.dead) {
-      d.revive_count = same || no_echo ? 0 : d.revive_count + 1;
+      d.revive_count = same || no_echo ? 0 : static_cast<std::uint8_t>(d.revive_count + 1);
       if (d.revive_count >= kReviveReadings) {
         d = Disc{};
         dead_mask_ &= ~bit(disc);
@@ -61,11 +61,11 @@ class SonarHealth {
     }
     if (!same) {
       d.have_run = true;
-      d.run_range_mm = range_mm;
+      d.run_range_mm = static_cast<float>(range_mm);
       d.run_start_us = now_us;
-      d.run_x_m = x_m;
-      d.run_y_m = y_m;
-      d.run_heading_rad = heading_rad;
+      d.run_x_m = static_cast<float>(x_m);
+      d.run_y_m = static_cast<float>(y_m);
+      d.run_heading_rad = static_cast<float>(heading_rad);
       return;
     }
     const std::uint64_t held_us = now_us - d.run_start_us;
@@ -88,15 +88,17 @@ class SonarHealth {
   static_assert(MaxDiscs <= 32, "the dead mask holds 32 discs");
   static constexpr std::uint32_t bit(std::size_t disc) { return std::uint32_t{1} << disc; }
 
+  // Floats: millimetre and centimetre precision is plenty here, and the
+  // firmware's RAM is counted.
   struct Disc {
+    std::uint64_t run_start_us = 0;
+    float run_range_mm = 0.0f;
+    float run_x_m = 0.0f;
+    float run_y_m = 0.0f;
+    float run_heading_rad = 0.0f;
+    std::uint8_t revive_count = 0;
     bool have_run = false;
     bool dead = false;
-    int revive_count = 0;
-    double run_range_mm = 0.0;
-    std::uint64_t run_start_us = 0;
-    double run_x_m = 0.0;
-    double run_y_m = 0.0;
-    double run_heading_rad = 0.0;
   };
 
   SonarHealthConfig config_{};

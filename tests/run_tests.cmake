@@ -1,6 +1,9 @@
 # Builds and runs every test on a fresh Debian 12 machine with only g++ and
 # cmake: installs Debian's catch2 when it is missing, then configures, builds
 # and tests the `host` preset and the `host-asan` (ASan + UBSan) preset;
+# then installs clang and its libFuzzer runtime when missing and runs the
+# whole host suite built by Clang (`host-clang`) and each libFuzzer harness
+# for SAFEPATH_FUZZ_SECONDS (default 20) from its seed corpus (`fuzz`);
 # then installs the Arm cross toolchain and QEMU when missing and does the
 # same for the `cortex-m4f` and `cortex-m0plus` presets (firmware image,
 # on-target tests under QEMU, heap ban, budgets). When those packages cannot
@@ -70,6 +73,19 @@ foreach(preset host host-asan)
   run(${CMAKE_COMMAND} --build --preset ${preset})
   run(${CMAKE_CTEST_COMMAND} --preset ${preset})
 endforeach()
+
+ensure_debian_packages(clang libclang-rt-dev)
+message(STATUS "==== preset host-clang")
+run(${CMAKE_COMMAND} --preset host-clang -DSAFEPATH_REQUIRE_TESTS=ON)
+run(${CMAKE_COMMAND} --build --preset host-clang)
+run(${CMAKE_CTEST_COMMAND} --preset host-clang)
+if(NOT DEFINED SAFEPATH_FUZZ_SECONDS)
+  set(SAFEPATH_FUZZ_SECONDS 20)
+endif()
+message(STATUS "==== preset fuzz (${SAFEPATH_FUZZ_SECONDS} s per harness)")
+run(${CMAKE_COMMAND} --preset fuzz -DSAFEPATH_FUZZ_SECONDS=${SAFEPATH_FUZZ_SECONDS})
+run(${CMAKE_COMMAND} --build --preset fuzz)
+run(${CMAKE_CTEST_COMMAND} --preset fuzz)
 
 set(require_cross OFF)
 if(SAFEPATH_REQUIRE_CROSS OR "$ENV{CI}" STREQUAL "true")

@@ -6,6 +6,7 @@
 #include "hal/p2os/client.h"
 #include "hal/p2os/commands.h"
 #include "port_posix/serial/memory_serial.h"
+#include "tests/support/scripted_robot.h"
 
 using namespace safepath;
 using namespace safepath::hal::p2os;
@@ -21,10 +22,7 @@ std::vector<Packet> sent_by_client(posix::MemorySerialPair& link) {
   return out;
 }
 
-void robot_sends(posix::MemorySerialPair& link, PacketWriter& w) {
-  const std::uint8_t* p = w.finish();
-  link.b_to_a->insert(link.b_to_a->end(), p, p + w.size());
-}
+using testing::robot_sends;
 
 }  // namespace
 
@@ -102,19 +100,7 @@ namespace {
 // Runs the handshake against a scripted robot up to the first SIP.
 void connect_scripted(posix::MemorySerialPair& link, P2osClient& client, std::uint64_t& now) {
   client.connect(now);
-  for (std::uint8_t step = 0; step < 3; ++step) {
-    PacketWriter echo(step);
-    if (step == 2) echo.c_string("robot").c_string("Pioneer").c_string("p2dx");
-    robot_sends(link, echo);
-    now += 100000;
-    client.tick(now);
-  }
-  Sip sip;
-  PacketWriter w(0);
-  encode_sip(sip, w);
-  robot_sends(link, w);
-  now += 100000;
-  client.tick(now);
+  testing::answer_handshake(link, now, [&](std::uint64_t t) { client.tick(t); });
   sent_by_client(link);
 }
 
@@ -194,22 +180,8 @@ TEST_CASE("A closed port ends the link at once and the next handshake starts on 
   ClosingPort port(link);
   P2osClient client(port, kP2dx);
   std::uint64_t now = 0;
-  client.connect(now);
-  for (std::uint8_t step = 0; step < 3; ++step) {
-    PacketWriter echo(step);
-    if (step == 2) echo.c_string("robot").c_string("Pioneer").c_string("p2dx");
-    robot_sends(link, echo);
-    now += 100000;
-    client.tick(now);
-  }
-  Sip sip;
-  PacketWriter w(0);
-  encode_sip(sip, w);
-  robot_sends(link, w);
-  now += 100000;
-  client.tick(now);
+  connect_scripted(link, client, now);
   REQUIRE(client.link_state() == LinkState::connected);
-  sent_by_client(link);
   port.closed = true;
   now += 100000;
   client.tick(now);
