@@ -186,4 +186,10 @@ Cell nearest_free(const GridMap& map, int x, int y) {
   return {-1, -1};
 }
 
+Cell nearest_free_random(const GridMap& map, std::mt19937& rng) {
+  const int y = static_cast<int>(rng() % static_cast<std::uint32_t>(map.height));
+  const int x = static_cast<int>(rng() % static_cast<std::uint32_t>(map.width));
+  return nearest_free(map, x, y);
+}
+
 }  // namespace safepath::posix

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <random>
 
 #include "core/grid.h"
 #include "port_posix/maps/grid_map.h"
@@ -25,5 +26,9 @@ GridMap spiral_map(int width, int height, int gap, std::uint32_t seed);
 
 // Nearest free cell to (x, y) by Chebyshev rings; (-1, -1) if none.
 Cell nearest_free(const GridMap& map, int x, int y);
+// The free cell nearest to a random cell: y is drawn first, then x, in
+// that order on every compiler (two draws as function arguments are
+// unsequenced: GCC and Clang evaluate them in opposite orders).
+Cell nearest_free_random(const GridMap& map, std::mt19937& rng);
 
 }  // namespace safepath::posix

@@ -36,8 +36,8 @@ TEMPLATE_TEST_CASE("On-line discovery: no local maxima in any cycle of hundreds 
     std::mt19937 rng(seed);
     const auto world = seed % 3 == 0 ? posix::maze_map(kSize, kSize, 2, seed)
                                      : posix::random_rectangles_map(kSize, kSize, 12, 9, seed);
-    const Cell goal = posix::nearest_free(world, static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize));
-    const Cell start = posix::nearest_free(world, static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize));
+    const Cell goal = posix::nearest_free_random(world, rng);
+    const Cell start = posix::nearest_free_random(world, rng);
     planner->clear_map();
     posix::GridMap known;  // what the planner has been told, for the oracle
     known.width = known.height = kSize;

@@ -1,4 +1,4 @@
-// P2OS framing against the byte vectors in shared/research/p2os-protocol.md.
+// P2OS framing against byte vectors a stock ARIA client sent and accepted (README, "The P2OS link").
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -48,8 +48,8 @@ TEST_CASE("Exploration: no local maximum in any decision, goal reached iff reach
     const std::vector<double> clearance = world_clearance(world);
     std::mt19937 rng(seed);
     for (int pair = 0; pair < 2; ++pair) {
-      Cell start = nearest_free(world, static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize));
-      Cell goal = nearest_free(world, static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize));
+      Cell start = posix::nearest_free_random(world, rng);
+      Cell goal = posix::nearest_free_random(world, rng);
       if (seed % 6 == 4 && pair == 0) goal = nearest_free(world, kSize / 2, kSize / 2);  // the spiral's centre
       ExploreSettings settings;
       settings.sense = seed % 5 == 0 ? SenseMode::disc : SenseMode::line_of_sight;
@@ -108,8 +108,8 @@ TEST_CASE("D* Lite: optimal lengths on known maps, and after every on-line chang
   for (std::uint32_t seed = 1; seed <= 60; ++seed) {
     const GridMap world = world_for(seed);
     std::mt19937 rng(seed);
-    const Cell start = nearest_free(world, static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize));
-    const Cell goal = nearest_free(world, static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize));
+    const Cell start = posix::nearest_free_random(world, rng);
+    const Cell goal = posix::nearest_free_random(world, rng);
     dstar.reset(kSize, kSize, start, goal);
     // Reveal the world in random batches, replanning after each.
     std::vector<int> cells;
