@@ -84,7 +84,7 @@ safepath_cli_case(run_bad_port 2 stderr "cannot open /nonexistent/tty" run --por
 safepath_cli_case(run_no_goal 2 stderr "--goal is required" run --port /dev/null)
 add_test(NAME cli.sim_run_tcp COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_sim_run.sh $<TARGET_FILE:safepath>)
 add_test(NAME cli.link_faults_tcp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_link_cli.sh $<TARGET_FILE:safepath>)
-set_tests_properties(cli.link_faults_tcp PROPERTIES RUN_SERIAL TRUE TIMEOUT 240)
+set_tests_properties(cli.link_faults_tcp PROPERTIES TIMEOUT 240)
 set_tests_properties(cli.sim_run_tcp PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE)
 add_test(NAME cli.outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})
 
