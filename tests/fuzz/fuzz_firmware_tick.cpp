@@ -25,7 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   testing::answer_handshake(link, now, [&](std::uint64_t t) { (void)loop.tick(t); });
   Sip sip;
   int guard = 0;
-  while (!in.empty() && ++guard < 200) {
+  while (!in.empty() && ++guard < 80) {  // 8 s of robot time per input
     const std::uint8_t control = in.byte();
     if ((control & 0x0F) != 0x0F) {  // one SIP this tick (else: a missing one)
       sip.x_raw = static_cast<std::uint16_t>(sip.x_raw + static_cast<std::int8_t>(in.byte()));

@@ -16,6 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   fuzz::FuzzInput in(data, size);
   SimConfig config;
   config.answer_config = (in.byte() & 1) != 0;
+  config.sonar_max_range_mm = 1000.0;  // shorter rays: the protocol, not the ray caster, is under test
   RobotSim sim(world, config, {3.0, 3.0, 0.0});
   std::uint64_t now = 0;
   hal::p2os::PacketParser parser;
