@@ -35,6 +35,15 @@ constexpr std::uint8_t kBatteryInfo = 62;  // ARIA sends it at connect: ignore (
 constexpr std::uint8_t kSoundTog = 92;
 }  // namespace command
 
+// Whether a client command can set the robot moving: a non-zero speed
+// (VEL, RVEL, ROTATE, VEL2) or any position command (MOVE, HEAD, DHEAD,
+// DCHEAD). A stop, a zero speed and everything else cannot.
+constexpr bool is_motion_command(std::uint8_t type, bool has_argument, std::int32_t argument) {
+  if (type == command::kMove || type == command::kHead || type == command::kDHead || type == command::kDCHead) return true;
+  const bool speed = type == command::kVel || type == command::kRVel || type == command::kRotate || type == command::kVel2;
+  return speed && has_argument && argument != 0;
+}
+
 namespace packet_type {
 constexpr std::uint8_t kSync0 = 0;
 constexpr std::uint8_t kSync1 = 1;

@@ -57,4 +57,11 @@ bool parse_unsigned(const std::string& text, unsigned long& out) {
   return true;
 }
 
+bool parse_seed(const std::string& text, std::uint32_t& out) {
+  unsigned long value = 0;
+  if (!parse_unsigned(text, value) || value > 0xFFFFFFFFul) return false;
+  out = static_cast<std::uint32_t>(value);
+  return true;
+}
+
 }  // namespace safepath::posix

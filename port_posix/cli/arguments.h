@@ -2,6 +2,7 @@
 // failure becomes a one-line reason, never an exception escaping main.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,7 @@ class Arguments {
 bool parse_cell(const std::string& text, Cell& out);        // "X,Y"
 bool parse_double(const std::string& text, double& out);    // finite
 bool parse_unsigned(const std::string& text, unsigned long& out);
+// A --seed value: a whole number from 0 to 2^32 - 1.
+bool parse_seed(const std::string& text, std::uint32_t& out);
 
 }  // namespace safepath::posix

@@ -101,10 +101,8 @@ int run_demo_command(int argc, char** argv) {
     } else if (option == "--json") {
       json = true;
     } else if (option == "--seed") {
-      unsigned long seed = 0;
       if (!args.value_of(option, value)) break;
-      if (!parse_unsigned(value, seed) || seed > 0xFFFFFFFFul) args.fail("--seed needs a number from 0 to 4294967295");
-      options.sim_seed = static_cast<std::uint32_t>(seed);
+      if (!parse_seed(value, options.sim_seed)) args.fail("--seed needs a number from 0 to 4294967295");
     } else if (option == "--link-faults") {
       if (!args.value_of(option, value)) break;
       const std::string error = parse_link_faults(value, options.link_faults);

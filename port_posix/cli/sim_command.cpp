@@ -168,10 +168,8 @@ int run_sim_command(int argc, char** argv) {
         config.robot = robot;
       }
     } else if (option == "--seed") {
-      unsigned long seed = 0;
       if (!args.value_of(option, value)) break;
-      if (!parse_unsigned(value, seed) || seed > 0xFFFFFFFFul) args.fail("--seed needs a number from 0 to 4294967295");
-      config.seed = static_cast<std::uint32_t>(seed);
+      if (!parse_seed(value, config.seed)) args.fail("--seed needs a number from 0 to 4294967295");
     } else if (option == "--handshake-timeout") {
       if (!args.value_of(option, value)) break;
       if (!parse_seconds(value, limits.handshake_timeout_us)) args.fail("--handshake-timeout needs seconds (0 to 86400)");

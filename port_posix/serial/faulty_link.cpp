@@ -167,9 +167,7 @@ void FaultyLink::tap_to_robot(const std::uint8_t* data, std::size_t size, std::u
     const bool has_arg = p.int_argument(arg);
     const double t = static_cast<double>(now_us) * 1e-6;
     if (p.type == cmd::kEStop) stop_times_s_.push_back(t);
-    const bool speed = p.type == cmd::kVel || p.type == cmd::kRVel || p.type == cmd::kRotate || p.type == cmd::kVel2;
-    const bool position = p.type == cmd::kMove || p.type == cmd::kHead || p.type == cmd::kDHead || p.type == cmd::kDCHead;
-    if ((speed && has_arg && arg != 0) || position) motion_times_s_.push_back(t);
+    if (hal::p2os::is_motion_command(p.type, has_arg, arg)) motion_times_s_.push_back(t);
   }
 }
 

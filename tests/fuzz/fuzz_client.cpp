@@ -30,7 +30,7 @@ void check_sent(posix::MemorySerialPair& link, LinkState before, LinkState after
     SAFEPATH_FUZZ_CHECK(p.type != cmd::kVel2 && p.type != cmd::kMove && p.type != cmd::kHead);
     if (p.type == cmd::kVel && has) SAFEPATH_FUZZ_CHECK(arg <= max_v && arg >= -max_v);
     if (p.type == cmd::kRVel && has) SAFEPATH_FUZZ_CHECK(arg <= max_w && arg >= -max_w);
-    if (was_down && (p.type == cmd::kVel || p.type == cmd::kRVel)) SAFEPATH_FUZZ_CHECK(has && arg == 0);
+    if (was_down) SAFEPATH_FUZZ_CHECK(!is_motion_command(p.type, has, arg));
     if (down(before) && down(after)) SAFEPATH_FUZZ_CHECK(!(p.type == cmd::kPulse && !p.has_argument()));
   }
   link.a_to_b->clear();

@@ -40,9 +40,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         sip.readings[k].disc = static_cast<std::uint8_t>(in.byte() % 20);
         sip.readings[k].range_raw = in.u16();
       }
-      PacketWriter w(0);
-      encode_sip(sip, w);
-      testing::robot_sends(link, w);
+      testing::robot_sends_sip(link, sip);
     }
     now += 100000;
     const hal::FirmwareTick t = loop.tick(now);

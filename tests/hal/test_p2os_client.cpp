@@ -114,25 +114,22 @@ TEST_CASE("An odometry step faster than the robot can drive is discarded and sto
   connect_scripted(link, client, now);
   REQUIRE(client.link_state() == LinkState::connected);
   Sip sip;
+  const auto deliver = [&] {
+    testing::robot_sends_sip(link, sip);
+    now += 100000;
+    client.tick(now);
+  };
   // 100 mm per SIP: plausible, taken as motion.
   for (int k = 1; k <= 3; ++k) {
     sip.x_raw = static_cast<std::uint16_t>(std::lround(100.0 * k / kP2dx.dist_conv_mm));
-    PacketWriter w(0);
-    encode_sip(sip, w);
-    robot_sends(link, w);
-    now += 100000;
-    client.tick(now);
+    deliver();
   }
   CHECK(client.state().odometry.x_mm == Approx(300.0).margin(1.0));
   CHECK(client.odometry_faults() == 0);
   sent_by_client(link);
   // A 3.4 m jump in one SIP period.
   sip.x_raw = static_cast<std::uint16_t>(std::lround(3700.0 / kP2dx.dist_conv_mm));
-  PacketWriter jump(0);
-  encode_sip(sip, jump);
-  robot_sends(link, jump);
-  now += 100000;
-  client.tick(now);
+  deliver();
   CHECK(client.odometry_faults() == 1);
   CHECK(client.state().odometry.x_mm == Approx(300.0).margin(1.0));  // the jump is not motion
   CHECK(client.link_state() == LinkState::recovering);
@@ -141,21 +138,13 @@ TEST_CASE("An odometry step faster than the robot can drive is discarded and sto
   CHECK(estop);
   // The pose re-synced: the next small step counts from the new raw value.
   sip.x_raw = static_cast<std::uint16_t>(sip.x_raw + std::lround(50.0 / kP2dx.dist_conv_mm));
-  PacketWriter after(0);
-  encode_sip(sip, after);
-  robot_sends(link, after);
-  now += 100000;
-  client.tick(now);
+  deliver();
   CHECK(client.state().odometry.x_mm == Approx(350.0).margin(1.0));
   CHECK(client.link_state() == LinkState::connected);  // standing SIP: driven again
   // Jumps again and again: refused for good.
   for (int k = 0; k < 5; ++k) {
     sip.x_raw = static_cast<std::uint16_t>((sip.x_raw + 4000) & 0x7FFF);
-    PacketWriter w(0);
-    encode_sip(sip, w);
-    robot_sends(link, w);
-    now += 100000;
-    client.tick(now);
+    deliver();
   }
   CHECK(client.link_state() == LinkState::refused);
   CHECK(client.refusal() == Refusal::odometry_implausible);

@@ -33,12 +33,17 @@ struct Rig {
   hal::p2os::P2osClient client;
   std::uint64_t now_us = 0;
 
-  explicit Rig(TruePose start = {5.0, 5.0, 0.0}) : sim(world, config, start), client(link.a, hal::p2os::kP2dx) {}
+  explicit Rig(TruePose start = {5.0, 5.0, 0.0}, const SimConfig& sim_config = SimConfig{},
+               hal::p2os::RobotMatch match = hal::p2os::RobotMatch::same_subclass)
+      : config(sim_config), sim(world, config, start), client(link.a, hal::p2os::kP2dx, match) {}
 
-  void run_for(std::uint64_t duration_us, std::uint64_t step_us = 10000) {
+  // on_sent sees the client's bytes of each step before the robot does.
+  template <typename OnSent>
+  void run_for(std::uint64_t duration_us, OnSent on_sent, std::uint64_t step_us = 10000) {
     const std::uint64_t end = now_us + duration_us;
     while (now_us < end) {
       now_us += step_us;
+      on_sent(*link.a_to_b);
       std::vector<std::uint8_t> in(link.a_to_b->begin(), link.a_to_b->end());
       link.a_to_b->clear();
       sim.receive(in.data(), in.size(), now_us);
@@ -47,6 +52,9 @@ struct Rig {
       sim.outgoing().clear();
       client.tick(now_us);
     }
+  }
+  void run_for(std::uint64_t duration_us, std::uint64_t step_us = 10000) {
+    run_for(duration_us, [](const std::deque<std::uint8_t>&) {}, step_us);
   }
 };
 
@@ -259,11 +267,9 @@ std::vector<hal::p2os::Packet> client_packets(std::deque<std::uint8_t>& bytes) {
 }
 
 bool is_motion(const hal::p2os::Packet& p) {
-  namespace cmd = hal::p2os::command;
   std::int32_t arg = 0;
   const bool has = p.int_argument(arg);
-  if (p.type == cmd::kMove || p.type == cmd::kHead || p.type == cmd::kDHead || p.type == cmd::kDCHead) return true;
-  return (p.type == cmd::kVel || p.type == cmd::kRVel || p.type == cmd::kVel2 || p.type == cmd::kRotate) && has && arg != 0;
+  return hal::p2os::is_motion_command(p.type, has, arg);
 }
 
 }  // namespace
@@ -379,24 +385,16 @@ TEST_CASE("A robot whose SYNC2 subclass is not the client's is refused unless th
           "[posix][sim][p2os][link]") {
   namespace cmd = hal::p2os::command;
   for (const bool accept_any : {false, true}) {
-    const GridMap world = open_room();
     SimConfig config;
     config.robot = &hal::p2os::kP2at;
-    RobotSim sim(world, config, {5.0, 5.0, 0.0});
-    MemorySerialPair link;
-    hal::p2os::P2osClient client(link.a, hal::p2os::kP2dx, accept_any ? hal::p2os::RobotMatch::any : hal::p2os::RobotMatch::same_subclass);
-    client.connect(0);
+    Rig rig({5.0, 5.0, 0.0}, config, accept_any ? hal::p2os::RobotMatch::any : hal::p2os::RobotMatch::same_subclass);
+    rig.client.connect(0);
     bool enabled = false;
-    for (std::uint64_t t = 10000; t <= 2000000; t += 10000) {
-      for (const auto& p : client_packets(*link.a_to_b)) enabled = enabled || p.type == cmd::kEnable;
-      std::vector<std::uint8_t> in(link.a_to_b->begin(), link.a_to_b->end());
-      link.a_to_b->clear();
-      sim.receive(in.data(), in.size(), t);
-      sim.advance(t);
-      link.b_to_a->insert(link.b_to_a->end(), sim.outgoing().begin(), sim.outgoing().end());
-      sim.outgoing().clear();
-      client.tick(t);
-    }
+    rig.run_for(2000000, [&](std::deque<std::uint8_t>& sent) {
+      for (const auto& p : client_packets(sent)) enabled = enabled || p.type == cmd::kEnable;
+    });
+    const auto& client = rig.client;
+    const auto& sim = rig.sim;
     CHECK(std::string(client.robot_subclass()) == "p2at");
     if (accept_any) {
       CHECK(client.link_state() == hal::p2os::LinkState::connected);

@@ -15,6 +15,12 @@ inline void robot_sends(posix::MemorySerialPair& link, hal::p2os::PacketWriter& 
   link.b_to_a->insert(link.b_to_a->end(), p, p + w.size());
 }
 
+inline void robot_sends_sip(posix::MemorySerialPair& link, const hal::p2os::Sip& sip) {
+  hal::p2os::PacketWriter w(0);
+  hal::p2os::encode_sip(sip, w);
+  robot_sends(link, w);
+}
+
 // Echoes SYNC0, SYNC1 and SYNC2 (naming the robot `subclass`), then sends
 // one SIP, calling tick(now) 100 ms after each; the client must have been
 // told to connect.
@@ -27,10 +33,7 @@ void answer_handshake(posix::MemorySerialPair& link, std::uint64_t& now, Tick ti
     now += 100000;
     tick(now);
   }
-  hal::p2os::Sip sip;
-  hal::p2os::PacketWriter w(0);
-  hal::p2os::encode_sip(sip, w);
-  robot_sends(link, w);
+  robot_sends_sip(link, hal::p2os::Sip{});
   now += 100000;
   tick(now);
 }
