@@ -33,6 +33,8 @@ void print_demo_help(std::FILE* out) {
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"
                "  --json             print the summary as one JSON object\n"
+               "  --sonar-faults     harsher sonar: 3%% of readings a spurious short echo, 3%% lost,\n"
+               "                     2%% the echo of a neighbouring disc\n"
                "  --seed N           seed of the simulated sonar noise (default 1): same seed,\n"
                "                     same run, bit for bit\n"
                "  --link-faults SPEC faults injected on the firmware's serial link, comma-separated:\n"
@@ -100,6 +102,8 @@ int run_demo_command(int argc, char** argv) {
       args.value_of(option, csv_path);
     } else if (option == "--json") {
       json = true;
+    } else if (option == "--sonar-faults") {
+      options.sonar_faults = true;
     } else if (option == "--seed") {
       if (!args.value_of(option, value)) break;
       if (!parse_seed(value, options.sim_seed)) args.fail("--seed needs a number from 0 to 4294967295");
@@ -146,6 +150,7 @@ int run_demo_command(int argc, char** argv) {
     j.end_array();
     j.key("collisions").value(static_cast<unsigned>(report.collisions));
     j.key("min_clearance_m").value(report.min_clearance_m, 3);
+    j.key("min_body_clearance_m").value(report.min_clearance_m, 3);  // the robot's disc edge to the true world
     j.key("overruns").value(static_cast<unsigned>(report.overruns));
     j.key("tick_us_median").value(report.tick_us_median, 1);
     j.key("tick_us_max").value(report.tick_us_max, 1);

@@ -45,6 +45,8 @@ void print_sim_help(std::FILE* out) {
                "  --answer-config    reply to CONFIG requests (ARIA works either way)\n"
                "  --robot NAME       the robot type reported in SYNC2 and simulated: p2dx (default),\n"
                "                     p2de or p2at\n"
+               "  --sonar-faults     harsher sonar: 3%% of readings a spurious short echo, 3%% lost,\n"
+               "                     2%% the echo of a neighbouring disc\n"
                "  --seed N           seed of the sonar noise (default 1): same seed, same readings\n"
                "  --handshake-timeout S  drop a TCP client that has not sent OPEN within S seconds\n"
                "                     (default 10)\n"
@@ -167,6 +169,8 @@ int run_sim_command(int argc, char** argv) {
       } else {
         config.robot = robot;
       }
+    } else if (option == "--sonar-faults") {
+      config.sonar_faults = SonarFaults::harsh();
     } else if (option == "--seed") {
       if (!args.value_of(option, value)) break;
       if (!parse_seed(value, config.seed)) args.fail("--seed needs a number from 0 to 4294967295");

@@ -47,6 +47,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   sim_config.resolution_m = res;
   sim_config.seed = o.sim_seed;
   sim_config.stuck_disc = o.stuck_disc;
+  if (o.sonar_faults) sim_config.sonar_faults = SonarFaults::harsh();
   sim_config.stuck_range_mm = o.stuck_range_mm;
   const TruePose start_pose{(start.x + 0.5) * res, world.height * res - (start.y + 0.5) * res, 0.0};
   RobotSim sim(world, sim_config, start_pose);

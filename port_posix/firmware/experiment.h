@@ -24,6 +24,7 @@ struct ExperimentOptions {
   NavigatorConfig navigator{};
   std::string csv_path;              // per-tick telemetry, empty: none
   std::uint32_t sim_seed = 1;        // the simulator's sonar noise
+  bool sonar_faults = false;         // the simulator's harsh sonar (SonarFaults::harsh)
   int stuck_disc = -1;               // a sonar disc that always reads stuck_range_mm (-1: none)
   double stuck_range_mm = 0.0;
   LinkFaultSpec link_faults{};       // injected between firmware and robot (none by default)

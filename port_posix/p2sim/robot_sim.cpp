@@ -401,24 +401,44 @@ double RobotSim::cast_ray(double x_m, double y_m, double heading, double off_axi
   return limit;
 }
 
-// One disc per array fires every 40 ms, in order 0..7 and 8..15; the beam
-// is sampled by five rays across its width and reports the nearest echo.
+// The nearest echo of one disc's beam, sampled by five rays across its width (m).
+double RobotSim::beam_range_m(std::size_t disc) const {
+  const auto& m = config_.robot->sonar[disc];
+  const double c = std::cos(pose_.theta_rad);
+  const double s = std::sin(pose_.theta_rad);
+  const double sx = pose_.x_m + (m.x_mm * c - m.y_mm * s) * 1e-3;
+  const double sy = pose_.y_m + (m.x_mm * s + m.y_mm * c) * 1e-3;
+  const double axis = pose_.theta_rad + m.heading_deg * kPi / 180.0;
+  double nearest = config_.sonar_max_range_mm * 1e-3;
+  const double half = config_.sonar_beam_deg * 0.5 * kPi / 180.0;
+  for (int k = -2; k <= 2; ++k) nearest = std::min(nearest, cast_ray(sx, sy, axis + half * k / 2.0, half * k / 2.0));
+  return nearest;
+}
+
+// One disc per array fires every 40 ms, in order 0..7 and 8..15, and
+// reports the nearest echo of its beam, with noise and, when asked, the
+// faults of real sonar (spurious short echoes, lost echoes, crosstalk).
 void RobotSim::fire_sonar(std::uint64_t) {
   const auto& robot = *config_.robot;
   std::uniform_real_distribution<double> noise(-config_.sonar_noise_mm, config_.sonar_noise_mm);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const SonarFaults& faults = config_.sonar_faults;
   for (std::size_t array = 0; array < 2; ++array) {
     const std::size_t disc = array * 8 + static_cast<std::size_t>(sonar_index_);
     if (disc >= robot.sonar_count) continue;
-    const auto& m = robot.sonar[disc];
-    const double c = std::cos(pose_.theta_rad);
-    const double s = std::sin(pose_.theta_rad);
-    const double sx = pose_.x_m + (m.x_mm * c - m.y_mm * s) * 1e-3;
-    const double sy = pose_.y_m + (m.x_mm * s + m.y_mm * c) * 1e-3;
-    const double axis = pose_.theta_rad + m.heading_deg * kPi / 180.0;
-    double nearest = config_.sonar_max_range_mm * 1e-3;
-    const double half = config_.sonar_beam_deg * 0.5 * kPi / 180.0;
-    for (int k = -2; k <= 2; ++k) nearest = std::min(nearest, cast_ray(sx, sy, axis + half * k / 2.0, half * k / 2.0));
-    double mm = std::clamp(nearest * 1000.0 + noise(rng_), 0.0, config_.sonar_max_range_mm);
+    double mm = std::clamp(beam_range_m(disc) * 1000.0 + noise(rng_), 0.0, config_.sonar_max_range_mm);
+    if (faults.any()) {  // no draws otherwise: a run without faults is unchanged
+      const double u = unit(rng_);
+      if (u < faults.spurious_short_rate) {
+        mm = 200.0 + unit(rng_) * 800.0;
+      } else if (u < faults.spurious_short_rate + faults.lost_rate) {
+        mm = config_.sonar_max_range_mm;
+      } else if (u < faults.spurious_short_rate + faults.lost_rate + faults.crosstalk_rate) {
+        const std::size_t first = array * 8;
+        const std::size_t neighbour = disc == first ? disc + 1 : (disc == first + 7 || unit(rng_) < 0.5 ? disc - 1 : disc + 1);
+        if (neighbour < robot.sonar_count) mm = std::clamp(beam_range_m(neighbour) * 1000.0, 0.0, config_.sonar_max_range_mm);
+      }
+    }
     if (static_cast<int>(disc) == config_.stuck_disc) mm = config_.stuck_range_mm;
     const auto raw = static_cast<std::uint16_t>(std::lround(mm / robot.range_conv_mm));
     if (pending_readings_.size() >= hal::p2os::kMaxSipReadings) pending_readings_.erase(pending_readings_.begin());

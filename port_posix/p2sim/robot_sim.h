@@ -19,6 +19,16 @@
 
 namespace safepath::posix {
 
+// Faults of real sonar, each a fraction of readings (none by default).
+struct SonarFaults {
+  double spurious_short_rate = 0.0;  // an echo from nothing, 0.2-1.0 m
+  double lost_rate = 0.0;            // no echo at all (the reading is the maximum range)
+  double crosstalk_rate = 0.0;       // the echo of a neighbouring disc's beam
+  bool any() const { return spurious_short_rate > 0 || lost_rate > 0 || crosstalk_rate > 0; }
+  // --sonar-faults: 3% spurious short, 3% lost, 2% crosstalk.
+  static SonarFaults harsh() { return SonarFaults{0.03, 0.03, 0.02}; }
+};
+
 struct SimConfig {
   double resolution_m = 0.1;          // metres per map cell
   bool answer_config = false;         // reply to CONFIG #18 (ARIA carries on without)
@@ -36,6 +46,7 @@ struct SimConfig {
   double max_trans_mm_s = 2200.0;
   double max_rot_deg_s = 500.0;
   std::uint32_t seed = 1;
+  SonarFaults sonar_faults{};
   int stuck_disc = -1;            // a broken transducer for tests: this disc always reads stuck_range_mm
   double stuck_range_mm = 0.0;
 };
@@ -98,6 +109,7 @@ class RobotSim {
   void send(hal::p2os::PacketWriter& w);
   bool collides(double x_m, double y_m) const;
   double cast_ray(double x_m, double y_m, double heading_rad, double off_axis_rad) const;
+  double beam_range_m(std::size_t disc) const;
   bool blocked_at(double x_m, double y_m) const;
 
   const GridMap& world_;

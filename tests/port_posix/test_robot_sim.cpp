@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <deque>
+#include <tuple>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -405,4 +406,53 @@ TEST_CASE("A robot whose SYNC2 subclass is not the client's is refused unless th
       CHECK(sim.link() == RobotSim::Link::waiting);  // the client closed it
     }
   }
+}
+
+TEST_CASE("Harsh sonar: spurious short echoes at about their rate, and the same seed gives the same bytes",
+          "[posix][sim][sonar]") {
+  const GridMap hall = rooms_map(200, 200, 198, 1, 1);  // 20 m: every true echo is farther than 1 m from the centre
+  const auto run = [&](std::uint32_t seed, bool faults) {
+    SimConfig config;
+    config.seed = seed;
+    if (faults) config.sonar_faults = SonarFaults::harsh();
+    RobotSim sim(hall, config, {10.0, 10.0, 0.0});
+    for (int step = 0; step < 3; ++step) {
+      const auto bytes = frame(static_cast<std::uint8_t>(step), {});
+      sim.receive(bytes.data(), bytes.size(), 0);
+    }
+    const auto open = frame(1, {0x3B, 0x01, 0x00});
+    sim.receive(open.data(), open.size(), 0);
+    sim.outgoing().clear();
+    std::vector<std::uint8_t> all;
+    int readings = 0, short_echoes = 0;
+    for (std::uint64_t t = 100000; t <= 60000000; t += 100000) {
+      sim.advance(t);
+      for (const auto& p : replies(sim)) {
+        hal::p2os::Sip sip;
+        if (!hal::p2os::decode_sip(p, sip)) continue;
+        for (std::size_t k = 0; k < sip.reading_count; ++k) {
+          ++readings;
+          if (sip.readings[k].range_raw * hal::p2os::kP2dx.range_conv_mm < 1000.0) ++short_echoes;
+          all.push_back(static_cast<std::uint8_t>(sip.readings[k].range_raw));
+        }
+      }
+      if (t % 2000000 == 0) {  // keep the link alive
+        const auto pulse = frame(0, {});
+        sim.receive(pulse.data(), pulse.size(), t);
+      }
+    }
+    return std::make_tuple(all, readings, short_echoes);
+  };
+  const auto [a, readings, short_echoes] = run(3, true);
+  const auto [b, readings_b, short_b] = run(3, true);
+  const auto [c, readings_c, short_c] = run(3, false);
+  CHECK(a == b);
+  REQUIRE(readings > 1000);
+  CHECK(short_c == 0);
+  const double rate = static_cast<double>(short_echoes) / readings;
+  CHECK(rate > 0.015);
+  CHECK(rate < 0.05);
+  (void)readings_b;
+  (void)short_b;
+  (void)readings_c;
 }
