@@ -40,6 +40,7 @@ struct NavigatorConfig {
   double lookahead_cells = 4.0;     // the follower aims this far along the path
   double beam_flank_rad = 0.26;     // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
   double clearance_margin_mm = 50.0;  // added to the robot radius for C-space
+  double free_growth_mm = 150.0;      // a disc's free distance grows at most this per reading
   // No path: turn in place for this many ticks to let the sonars re-examine
   // the surroundings (sonar artefacts fade as rays pass through them) before
   // giving up.
@@ -194,7 +195,11 @@ class Navigator {
         last_range_mm_[r.disc] = 5000.0;  // nothing known ahead from it
         continue;
       }
-      last_range_mm_[r.disc] = r.range_mm;
+      // The free distance a disc reports may shrink at once but grow only
+      // by free_growth_mm per reading: one no-echo reading (a wall hit at a
+      // shallow angle answers with none) must not release full speed.
+      const double grown = last_range_mm_[r.disc] + config_.free_growth_mm;
+      last_range_mm_[r.disc] = r.range_mm < grown ? r.range_mm : grown;
       const double sx = pose_.x_m + (m.x_mm * fx + m.y_mm * lx) * 1e-3;
       const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
       // The axis: the heading turned by minus the mount's angle.

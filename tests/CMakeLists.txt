@@ -19,6 +19,7 @@ add_executable(safepath_tests
   core/test_occupancy_grid.cpp
   core/test_follower.cpp
   core/test_sonar_health.cpp
+  core/test_navigator_speed.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                   SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
