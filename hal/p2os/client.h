@@ -214,7 +214,7 @@ class P2osClient final : public Sonar, public Drive {
     // Bounded: at most 8 reads of 256 bytes per tick (far more than 100 ms at 115200 baud).
     for (int reads = 0; reads < 8; ++reads) {
       const SerialResult r = port_.read(buffer, sizeof buffer);
-      if (r.status != SerialStatus::ok) port_closed_ = true;  // a new connection needs a new handshake
+      if (r.status != SerialStatus::ok) port_closed_ = true;  // a fresh connection needs its own handshake
       if (r.status != SerialStatus::ok || r.bytes == 0) return;
       for (std::size_t i = 0; i < r.bytes; ++i) {
         if (parser_.feed(buffer[i], now_us) == PacketParser::Result::packet) handle(parser_.packet(), now_us);
@@ -391,7 +391,7 @@ class P2osClient final : public Sonar, public Drive {
   }
 
   void retry(std::uint64_t now_us) {
-    if (sync_step_ < 0) {  // the back-off is over: a new round
+    if (sync_step_ < 0) {  // the back-off is over: another round
       sync_step_ = 0;
       send_sync(now_us);
       return;
