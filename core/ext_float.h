@@ -3,7 +3,7 @@
 //
 // Why: the HNN potential decays by a constant factor per cell (about 2^5 per
 // cell at A = 32), so float or double underflow to exactly 0 within a few
-// hundred cells and the robot loses its gradient (DESIGN.md, "Underflow").
+// hundred cells and the robot loses its gradient (README, "Underflow").
 // Keeping the exponent as an integer makes the potential exact to float
 // precision at any distance, and the Gauss-Seidel update needs only shifts,
 // multiplies and adds, no exp/log per neighbour.

@@ -4,12 +4,12 @@
 // Equilibrium: A x_i = m * ws_i * sum_j w0_ij x_j (+ I at the target), with
 // w0 = 1 orthogonally, b^0.414 diagonally (only without corner cutting),
 // ws_i = b^(ks / d_i) when 0 < d_i < Dsafe and 1 otherwise, b = 2md/A.
-// x is stored as ExtFloat so it never underflows (DESIGN.md, "Underflow").
+// x is stored as ExtFloat so it never underflows (README, "Underflow").
 //
 // Started from x = 0 every sweep only raises x (a sub-solution stays one),
 // so after each complete sweep every reached non-target cell has a
 // neighbour with a strictly larger weighted output w0_ij * x_j: steepest
-// ascent cannot meet a local maximum (DESIGN.md, "No local maxima"). In
+// ascent cannot meet a local maximum (README, "No local maxima, and when that holds"). In
 // float an update can come out a few ulps (about 1e-6 relative) below the
 // exact value; the margin b <= 1 - 1e-4 that check_params enforces absorbs
 // that, so x_i < max_j w0_ij x_j holds all the same. (The convergence
@@ -119,7 +119,7 @@ class HnnField {
     return ExtFloat{mantissa_[padded_index], exponent_[padded_index]};
   }
   // Weighted contribution w0 * x of neighbour `direction` of a cell; the
-  // quantity steepest ascent maximises (DESIGN.md, "Which neighbour").
+  // quantity steepest ascent maximises (README, "Which neighbour to climb to").
   ExtFloat contribution(std::size_t neighbour_index, int direction) const {
     const ExtFloat x = potential(neighbour_index);
     return direction < kOrthogonalCount ? x : ext_multiply(x, diagonal_weight_);

@@ -12,7 +12,7 @@
 // neighbour's contribution w0 x_j is truncated to 16 bits too, losing less
 // than 2^-15 of it; check_params keeps b <= 1 - 1e-4, so after any
 // complete sweep every reached non-target cell still has a neighbour whose
-// contribution strictly exceeds its x (no local maxima, DESIGN.md).
+// contribution strictly exceeds its x (README, "No local maxima, and when that holds").
 // A cell keeps max(old, new), so values never fall and the neighbour a
 // cell was compared against at its update is at least as large later.
 #pragma once

@@ -6,7 +6,7 @@
 // x_i = y_i * 2^-(kPageBits * page_i + G), y_i a float in [2^-100, 2^123)
 // or 0, G chosen so that the target's x = I/A is y = 2^118 on page 0: x
 // only falls away from the target, so page 0 then holds 218 orders of it.
-// Why pages: a float alone underflows within a few hundred cells (DESIGN.md,
+// Why pages: a float alone underflows within a few hundred cells (README,
 // "Underflow"), and aligning a per-cell exponent for each of the 8
 // neighbours costs more than the sum itself. Pages change only every 192
 // binary orders of x, so most cells' neighbours share their page and the

@@ -16,7 +16,7 @@ struct HnnParams {
   // gives b = 2md/A = 1 exactly, where Theorems 1-3 fail and the safety
   // weights b^(ks/d) all equal 1. A = 32 gives b = 1/4: strictly stable, and
   // small b makes -log x closer to an octile distance, so paths are shorter
-  // (DESIGN.md, "Which neighbour to climb to").
+  // (README, "Which neighbour to climb to").
   double A = 32.0;              // negative feedback gain
   double m = 1.0;               // lateral gain
   double I = 1.0;               // external input at the target

@@ -4,7 +4,7 @@
 // cell becomes its own value plus half of each of its 8 neighbours,
 // clipped), and takes 1 from every cell on the axis before it. Readings at
 // or beyond the range limit clear the axis but mark nothing.
-// Facts: shared/research/planning-anchors.md, section 3.5.
+// Why these rules: README, "The sonar map (HIMM)".
 #pragma once
 
 #include <cmath>

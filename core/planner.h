@@ -10,7 +10,7 @@
 // lost obstacles: the old field is then still a sub-solution and sweeps keep
 // raising it. After any added obstacle, a changed goal or changed
 // parameters the field restarts from 0, because a warm start from a
-// super-solution can create local maxima (DESIGN.md, "No local maxima, and
+// super-solution can create local maxima (README, "No local maxima, and
 // when that holds").
 //
 // Bounded sweeps (SweepBudget::classes_beyond_start = K): the BFS stops once

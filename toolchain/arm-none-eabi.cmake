@@ -1,6 +1,6 @@
 # Shared part of the arm-none-eabi toolchain files. The per-core files set
 # SAFEPATH_ARM_CPU_FLAGS, SAFEPATH_QEMU_MACHINE and SAFEPATH_BOARD, then
-# include this one. Facts behind each line: shared/research/embedded-toolchain.md.
+# include this one. How the images are built and run: README, "Microcontrollers".
 set(CMAKE_SYSTEM_NAME Generic)
 set(CMAKE_SYSTEM_PROCESSOR arm)
 set(CMAKE_C_COMPILER arm-none-eabi-gcc)
