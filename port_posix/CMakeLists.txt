@@ -16,6 +16,8 @@ add_library(safepath_posix STATIC
   serial/faulty_link.cpp
   serial/reopening_port.cpp
   firmware/experiment.cpp
+  campaign/campaign.cpp
+  cli/eval_command.cpp
   cli/demo_command.cpp
   cli/sim_command.cpp
   cli/run_command.cpp
@@ -25,7 +27,8 @@ add_library(safepath_posix STATIC
   cli/bench_command.cpp
 )
 target_include_directories(safepath_posix PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(safepath_posix PUBLIC safepath_core util)
+find_package(Threads REQUIRED)
+target_link_libraries(safepath_posix PUBLIC safepath_core util Threads::Threads)
 target_compile_options(safepath_posix PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath_posix PRIVATE SAFEPATH_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 

@@ -13,6 +13,7 @@ int run_bench_command(int argc, char** argv);
 int run_explore_command(int argc, char** argv);
 int run_bench_explore(bool json, bool include_large);
 int run_demo_command(int argc, char** argv);
+int run_eval_command(int argc, char** argv);
 int run_sim_command(int argc, char** argv);
 int run_run_command(int argc, char** argv);
 

@@ -15,6 +15,7 @@ void print_help(std::FILE* out) {
                "\n"
                "commands:\n"
                "  demo    the robot experiment: firmware + simulated Pioneer 2 over a pty\n"
+               "  eval    the closed-loop campaign: round trips on a suite of worlds and seeds\n"
                "  plan    plan a safe path on a map file (MovingAI .map or PGM)\n"
                "  sim     a simulated Pioneer 2 (P2OS over TCP 8101 or a pty)\n"
                "  run     the firmware loop in real time against any P2OS robot\n"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
     if (std::strcmp(command, "bench") == 0) return run_bench_command(argc, argv);
     if (std::strcmp(command, "explore") == 0) return run_explore_command(argc, argv);
     if (std::strcmp(command, "demo") == 0) return run_demo_command(argc, argv);
+    if (std::strcmp(command, "eval") == 0) return run_eval_command(argc, argv);
     if (std::strcmp(command, "sim") == 0) return run_sim_command(argc, argv);
     if (std::strcmp(command, "run") == 0) return run_run_command(argc, argv);
   } catch (const std::exception& e) {

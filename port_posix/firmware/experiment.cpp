@@ -22,6 +22,18 @@ double median_of(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The plan this tick (empty when there was none) enters a cell the true
+// world holds as an obstacle.
+template <typename PlannerT>
+bool plan_crosses_obstacle(const PlannerT& planner, const GridMap& world) {
+  const auto& path = planner.path();
+  for (std::size_t i = 0; i < path.size(); ++i) {
+    const Cell c = planner.path_cell(i);
+    if (c.x < world.width && c.y < world.height && world.is_blocked(c.x, c.y)) return true;
+  }
+  return false;
+}
+
 template <int W, int H>
 ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& o) {
   ExperimentReport report;
@@ -131,6 +143,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     ++report.ticks;
     report.dead_discs = r.output.dead_discs;
     tick_us.push_back(r.compute_us);
+    if (plan_crosses_obstacle(firmware->navigator().planner(), world)) ++report.plan_through_obstacle_ticks;
     if (o.realtime && clock.now_us() > t0 + sim_us + kTickPeriodUs) ++report.overruns;
     if (csv) {
       char line[256];

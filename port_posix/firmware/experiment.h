@@ -70,6 +70,7 @@ struct ExperimentReport {
   LinkFaultStats link_stats{};
   std::vector<CutReport> cuts;
   std::uint32_t dead_discs = 0;       // discs the navigator ignored as stuck, at the end
+  std::uint32_t plan_through_obstacle_ticks = 0;  // ticks whose plan crossed a true obstacle cell
 };
 
 ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& options);

@@ -171,6 +171,88 @@ GridMap spiral_map(int width, int height, int gap, std::uint32_t seed) {
   return map;
 }
 
+void wall_in(GridMap& map) {
+  for (int x = 0; x < map.width; ++x) {
+    set(map, x, 0, 1);
+    set(map, x, map.height - 1, 1);
+  }
+  for (int y = 0; y < map.height; ++y) {
+    set(map, 0, y, 1);
+    set(map, map.width - 1, y, 1);
+  }
+}
+
+GridMap furnished_rooms_map(int width, int height, int room_size, int door_width, std::uint32_t seed) {
+  GridMap map = rooms_map(width, height, room_size, door_width, seed);
+  std::mt19937 rng(seed ^ 0x9e3779b9u);
+  const int pitch = room_size + 1;
+  // Furniture stands clear of the room's walls by a door width, so every
+  // door stays reachable from the room's middle.
+  const int keep_clear = door_width;
+  const int inner = room_size - 2 * keep_clear;
+  for (int room_y = 0; room_y < height && inner > 2; room_y += pitch) {
+    for (int room_x = 0; room_x < width; room_x += pitch) {
+      const int pieces = 1 + static_cast<int>(rng() % 2u);
+      for (int p = 0; p < pieces; ++p) {
+        const int w = 2 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner / 2)));
+        const int h = 2 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner / 2)));
+        const int x0 = room_x + 1 + keep_clear + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner - w)));
+        const int y0 = room_y + 1 + keep_clear + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner - h)));
+        for (int y = y0; y < y0 + h; ++y)
+          for (int x = x0; x < x0 + w; ++x) set(map, x, y, 1);
+      }
+    }
+  }
+  wall_in(map);
+  return map;
+}
+
+GridMap corridor_rooms_map(int width, int height, int corridor_width, int door_width, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  const int top = (height - corridor_width) / 2 - 1;  // the corridor's upper wall row
+  const int bottom = top + corridor_width + 1;        // its lower wall row
+  for (int x = 0; x < width; ++x) {
+    set(map, x, top, 1);
+    set(map, x, bottom, 1);
+  }
+  // Rooms of random width along both sides, one door each into the corridor.
+  for (int side = 0; side < 2; ++side) {
+    const int wall_row = side == 0 ? top : bottom;
+    int x = 0;
+    while (x < width - 1) {
+      const int room_width = door_width + 6 + static_cast<int>(rng() % static_cast<unsigned>(door_width + 6));
+      const int next = std::min(width - 1, x + room_width + 1);
+      const int y0 = side == 0 ? 0 : bottom;
+      const int y1 = side == 0 ? top : height - 1;
+      for (int y = y0; y <= y1; ++y) set(map, next, y, 1);
+      const int span = std::max(1, next - x - 1 - door_width);
+      const int door = x + 1 + static_cast<int>(rng() % static_cast<unsigned>(span));
+      for (int t = 0; t < door_width && door + t < next; ++t) set(map, door + t, wall_row, 0);
+      x = next;
+    }
+  }
+  wall_in(map);
+  return map;
+}
+
+GridMap warehouse_map(int width, int height, int aisle_width, std::uint32_t seed) {
+  GridMap map = empty_map(width, height, 0);
+  std::mt19937 rng(seed);
+  constexpr int kShelfDepth = 3;
+  const int end_aisle = aisle_width + 1;  // cross aisles at both ends
+  for (int y = aisle_width + 1; y + kShelfDepth < height - aisle_width; y += kShelfDepth + aisle_width) {
+    // A row of shelves, broken by one cross aisle at a random place.
+    const int gap = end_aisle + aisle_width + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, width - 4 * end_aisle - aisle_width)));
+    for (int x = end_aisle; x < width - end_aisle; ++x) {
+      if (x >= gap && x < gap + aisle_width) continue;
+      for (int d = 0; d < kShelfDepth; ++d) set(map, x, y + d, 1);
+    }
+  }
+  wall_in(map);
+  return map;
+}
+
 Cell nearest_free(const GridMap& map, int x, int y) {
   const int limit = std::max(map.width, map.height);
   for (int r = 0; r <= limit; ++r) {

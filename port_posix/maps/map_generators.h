@@ -24,6 +24,18 @@ GridMap u_traps_map(int width, int height, int count, std::uint32_t seed);
 // A square spiral wall with 1-wide gap between turns, opening at one side.
 GridMap spiral_map(int width, int height, int gap, std::uint32_t seed);
 
+// The closed-loop campaign's world families (safepath eval). Every one is
+// walled in and its doors and aisles are at least `door_width` cells wide.
+// Rooms joined by doors, each room with a few pieces of furniture.
+GridMap furnished_rooms_map(int width, int height, int room_size, int door_width, std::uint32_t seed);
+// A corridor along the middle with rooms on both sides, one door each.
+GridMap corridor_rooms_map(int width, int height, int corridor_width, int door_width, std::uint32_t seed);
+// A warehouse: rows of shelves with aisles between them and cross aisles
+// at both ends and at random gaps.
+GridMap warehouse_map(int width, int height, int aisle_width, std::uint32_t seed);
+// The outer border of a map made an obstacle (in place).
+void wall_in(GridMap& map);
+
 // Nearest free cell to (x, y) by Chebyshev rings; (-1, -1) if none.
 Cell nearest_free(const GridMap& map, int x, int y);
 // The free cell nearest to a random cell: y is drawn first, then x, in

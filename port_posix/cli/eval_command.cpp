@@ -1,0 +1,174 @@
+// safepath eval: the seeded closed-loop campaign (port_posix/campaign):
+// the firmware drives the simulated Pioneer there and back on a fixed suite
+// of worlds, pairs and seeds, and the table says whether the robot stayed
+// clear of every wall and came back.
+#include <cstdio>
+#include <string>
+#include <thread>
+
+#include "port_posix/campaign/campaign.h"
+#include "port_posix/cli/arguments.h"
+#include "port_posix/cli/commands.h"
+#include "port_posix/output/json_writer.h"
+
+namespace safepath::posix {
+namespace {
+
+void print_eval_help(std::FILE* out) {
+  std::fprintf(out,
+               "usage: safepath eval [options]\n"
+               "\n"
+               "Runs the closed-loop campaign: the firmware drives the simulated Pioneer 2 (P2OS\n"
+               "over a pseudo-terminal, lockstep) from S to G through an unknown world and back\n"
+               "with the map it learned, on the bundled office and six generated world families\n"
+               "at 0.1 m (furnished rooms, a corridor with rooms, a warehouse, clutter, dead\n"
+               "ends, U-traps): 30 start/goal pairs, each under every seed.\n"
+               "\n"
+               "  --seeds N          sonar noise seeds 1..N per pair (default 3)\n"
+               "  --pairs N          only the first N pairs (default all 30; the order is\n"
+               "                     round robin over the families)\n"
+               "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
+               "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"
+               "  --jobs N           runs in parallel (default: the number of cores)\n"
+               "  --json             one JSON object: every run and the summary\n"
+               "  -h, --help         this text\n"
+               "\n"
+               "Progress goes to stderr, one line per run. Exit status: 0 every round trip\n"
+               "completed with no contact; 1 otherwise; 2 bad usage.\n");
+}
+
+int usage_error(const std::string& message) {
+  std::fprintf(stderr, "safepath eval: %s (see 'safepath eval --help')\n", message.c_str());
+  return kExitUsage;
+}
+
+std::string leg_text(const ExperimentReport& r, std::size_t k) {
+  if (k >= r.legs.size()) return "-";
+  char text[64];
+  std::snprintf(text, sizeof text, "%.1fs/%.1fm", r.legs[k].sim_time_s, r.legs[k].distance_m);
+  return text;
+}
+
+std::string end_states(const ExperimentReport& r) {
+  std::string s;
+  for (const auto& leg : r.legs) s += (s.empty() ? "" : ",") + leg.end_state;
+  return s.empty() ? r.status : s;
+}
+
+}  // namespace
+
+int run_eval_command(int argc, char** argv) {
+  Arguments args(argc, argv, 2);
+  CampaignOptions options;
+  const unsigned cores = std::thread::hardware_concurrency();
+  options.jobs = cores == 0 ? 2 : cores;
+  bool json = false;
+  while (!args.empty() && args.error().empty()) {
+    const std::string option = args.next();
+    std::string value;
+    unsigned long n = 0;
+    if (option == "-h" || option == "--help") {
+      print_eval_help(stdout);
+      return kExitOk;
+    }
+    if (option == "--seeds") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, n) || n < 1 || n > 1000) {
+        args.fail("--seeds needs 1 to 1000");
+        break;
+      }
+      options.seeds.clear();
+      for (unsigned long s = 1; s <= n; ++s) options.seeds.push_back(static_cast<std::uint32_t>(s));
+    } else if (option == "--pairs") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, n) || n < 1 || n > 1000) args.fail("--pairs needs 1 to 1000");
+      options.pair_limit = n;
+    } else if (option == "--jobs") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, n) || n < 1 || n > 64) args.fail("--jobs needs 1 to 64");
+      options.jobs = static_cast<unsigned>(n);
+    } else if (option == "--margin-mm") {
+      double margin = 0;
+      if (!args.value_of(option, value)) break;
+      if (!parse_double(value, margin) || margin < 0 || margin > 500) args.fail("--margin-mm needs 0 to 500");
+      options.experiment.navigator.clearance_margin_mm = margin;
+    } else if (option == "--sonar-faults") {
+      options.experiment.sonar_faults = true;
+    } else if (option == "--json") {
+      json = true;
+    } else {
+      args.fail("unknown option '" + option + "'");
+    }
+  }
+  if (!args.error().empty()) return usage_error(args.error());
+
+  const CampaignSuite suite = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map");
+  if (suite.pairs.empty()) {
+    std::fprintf(stderr, "safepath eval: the campaign suite has no start/goal pairs (is %s readable?)\n",
+                 SAFEPATH_WORLDS_DIR "/office.map");
+    return kExitUsage;
+  }
+  const auto label = [&](const CampaignRun& run) {
+    const CampaignPair& p = suite.pairs[run.pair];
+    char text[128];
+    std::snprintf(text, sizeof text, "%-12s (%d,%d)-(%d,%d) seed %u", suite.worlds[p.world].name.c_str(), p.start.x,
+                  p.start.y, p.goal.x, p.goal.y, run.seed);
+    return std::string(text);
+  };
+  const std::vector<CampaignRun> runs = run_campaign(suite, options, [&](std::size_t k, std::size_t total, const CampaignRun& run) {
+    std::fprintf(stderr, "safepath eval: [%zu/%zu] %s: %s, %u contacts, clearance %.3f m\n", k, total, label(run).c_str(),
+                 end_states(run.report).c_str(), run.report.collisions, run.report.min_clearance_m);
+  });
+  const CampaignSummary s = summarise(runs);
+  if (json) {
+    JsonWriter j;
+    j.begin_object().key("runs").begin_array();
+    for (const CampaignRun& run : runs) {
+      const CampaignPair& p = suite.pairs[run.pair];
+      const ExperimentReport& r = run.report;
+      j.begin_object();
+      j.key("world").value(suite.worlds[p.world].name).key("family").value(suite.worlds[p.world].family);
+      j.key("start").begin_array().value(p.start.x).value(p.start.y).end_array();
+      j.key("goal").begin_array().value(p.goal.x).value(p.goal.y).end_array();
+      j.key("seed").value(static_cast<unsigned>(run.seed));
+      j.key("status").value(r.status).key("round_trip").value(run.round_trip());
+      j.key("legs").begin_array();
+      for (const auto& leg : r.legs) {
+        j.begin_object().key("reached").value(leg.reached).key("sim_time_s").value(leg.sim_time_s, 1);
+        j.key("distance_m").value(leg.distance_m, 2).key("end_state").value(leg.end_state).end_object();
+      }
+      j.end_array();
+      j.key("collisions").value(static_cast<unsigned>(r.collisions));
+      j.key("min_body_clearance_m").value(r.min_clearance_m, 3);
+      j.key("plan_through_obstacle_ticks").value(static_cast<unsigned>(r.plan_through_obstacle_ticks));
+      j.key("ticks").value(r.ticks).key("tick_us_median").value(r.tick_us_median, 1).key("tick_us_max").value(r.tick_us_max, 1);
+      j.end_object();
+    }
+    j.end_array();
+    j.key("summary").begin_object();
+    j.key("runs").value(s.runs).key("round_trips").value(s.round_trips).key("runs_with_contact").value(s.runs_with_contact);
+    j.key("median_back_there_ratio").value(s.median_back_there_ratio, 3);
+    j.key("worst_body_clearance_m").value(s.worst_body_clearance_m, 3);
+    j.key("plan_through_obstacle_ticks").value(s.plan_through_obstacle_ticks).key("ticks").value(s.ticks);
+    j.key("tick_us_median").value(s.tick_us_median, 1).key("tick_us_max").value(s.tick_us_max, 1);
+    j.end_object().end_object();
+    std::printf("%s\n", j.str().c_str());
+  } else {
+    std::printf("%-38s %-16s %-16s %8s %9s %8s  %s\n", "run", "there", "back", "contacts", "clear_m", "bad_plan", "end");
+    for (const CampaignRun& run : runs) {
+      const ExperimentReport& r = run.report;
+      std::printf("%-38s %-16s %-16s %8u %9.3f %8u  %s\n", label(run).c_str(), leg_text(r, 0).c_str(), leg_text(r, 1).c_str(),
+                  r.collisions, r.min_clearance_m, r.plan_through_obstacle_ticks, end_states(r).c_str());
+    }
+    std::printf("\nround trips completed: %zu of %zu (%.1f%%)\n", s.round_trips, s.runs,
+                s.runs == 0 ? 0.0 : 100.0 * static_cast<double>(s.round_trips) / static_cast<double>(s.runs));
+    std::printf("runs with contact: %zu\n", s.runs_with_contact);
+    std::printf("median back/there time ratio: %.3f (completed trips)\n", s.median_back_there_ratio);
+    std::printf("worst body clearance: %.3f m\n", s.worst_body_clearance_m);
+    std::printf("ticks whose plan crossed a true obstacle: %zu of %zu\n", s.plan_through_obstacle_ticks, s.ticks);
+    std::printf("tick compute (host): median %.0f us, max %.0f us\n", s.tick_us_median, s.tick_us_max);
+  }
+  return s.round_trips == s.runs && s.runs_with_contact == 0 ? kExitOk : kExitNoPath;
+}
+
+}  // namespace safepath::posix
