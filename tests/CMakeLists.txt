@@ -16,6 +16,7 @@ add_executable(safepath_tests
   port_posix/test_robot_sim.cpp
   port_posix/test_aria_motion_replay.cpp
   port_posix/test_closed_loop.cpp
+  port_posix/test_campaign.cpp
   core/test_occupancy_grid.cpp
   core/test_follower.cpp
   core/test_sonar_health.cpp
@@ -78,6 +79,9 @@ safepath_cli_case(explore_bad_bound 2 stderr "--sweep-bound needs an integer" ex
 add_test(NAME cli.explore_outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_explore_outputs.sh $<TARGET_FILE:safepath> ${OFFICE})
 safepath_cli_case(demo_default 0 stdout "collisions: 0" demo --svg ${CMAKE_CURRENT_BINARY_DIR}/demo.svg --csv ${CMAKE_CURRENT_BINARY_DIR}/demo.csv)
 safepath_cli_case(demo_json 0 stdout "\"legs\":[{\"reached\":true" demo --json --svg ${CMAKE_CURRENT_BINARY_DIR}/demo2.svg --csv ${CMAKE_CURRENT_BINARY_DIR}/demo2.csv)
+safepath_cli_case(eval_help 0 stdout "usage: safepath eval" eval --help)
+safepath_cli_case(eval_bad_seeds 2 stderr "--seeds needs 1 to 1000" eval --seeds 0)
+safepath_cli_case(eval_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --json)
 safepath_cli_case(demo_bad_start 2 stderr "start and goal must be free cells" demo --start 0,0)
 safepath_cli_case(sim_help 0 stdout "usage: safepath sim" sim --help)
 safepath_cli_case(run_help 0 stdout "usage: safepath run" run --help)

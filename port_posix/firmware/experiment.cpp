@@ -95,8 +95,10 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   }
   std::vector<double> tick_us;
   report.min_clearance_m = sim.clearance_m();
+  std::uint64_t next_snapshot_us = 0;
   auto map_point = [&](const TruePose& p) { return Point2{p.x_m, world.height * res - p.y_m}; };
   report.trajectory.push_back(map_point(sim.pose()));
+  report.closest_at = report.trajectory.back();
   report.leg_starts.push_back(0);
   ExperimentLeg leg;
   std::uint64_t leg_start_us = 0;
@@ -135,7 +137,11 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       leg.distance_m += step;
       report.trajectory.push_back(here);
     }
-    report.min_clearance_m = std::min(report.min_clearance_m, sim.clearance_m());
+    const double clearance = sim.clearance_m();
+    if (clearance < report.min_clearance_m) {
+      report.min_clearance_m = clearance;
+      report.closest_at = here;
+    }
     if (sim_us % kTickPeriodUs != 0) continue;
 
     // Firmware side: one 0.1 s tick.
@@ -143,7 +149,19 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     ++report.ticks;
     report.dead_discs = r.output.dead_discs;
     tick_us.push_back(r.compute_us);
-    if (plan_crosses_obstacle(firmware->navigator().planner(), world)) ++report.plan_through_obstacle_ticks;
+    const auto& planner = firmware->navigator().planner();
+    if (plan_crosses_obstacle(planner, world)) ++report.plan_through_obstacle_ticks;
+    if (sim_us >= next_snapshot_us && !planner.path().empty()) {
+      ExperimentReport::PlanSnapshot snapshot;
+      snapshot.time_s = static_cast<double>(sim_us) * 1e-6;
+      snapshot.leg = static_cast<std::size_t>(leg_index);
+      for (std::size_t i = 0; i < planner.path().size(); ++i) {
+        const Cell c = planner.path_cell(i);
+        snapshot.cells.push_back(Point2{c.x + 0.5, c.y + 0.5});
+      }
+      report.plans.push_back(std::move(snapshot));
+      next_snapshot_us = sim_us + 30000000;
+    }
     if (o.realtime && clock.now_us() > t0 + sim_us + kTickPeriodUs) ++report.overruns;
     if (csv) {
       char line[256];
@@ -173,6 +191,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     leg_start_us = sim_us;
     report.leg_starts.push_back(report.trajectory.size() - 1);
     firmware->set_goal(leg_index % 2 == 1 ? start : goal);
+    next_snapshot_us = sim_us;  // the first plan of the new leg
   }
   firmware->shutdown(sim_us);
   report.collisions = sim.contacts();
@@ -201,9 +220,18 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   report.tick_us_median = median_of(tick_us);
   report.tick_us_max = tick_us.empty() ? 0.0 : *std::max_element(tick_us.begin(), tick_us.end());
   report.learned.assign(static_cast<std::size_t>(world.width) * world.height, 0);
-  for (int y = 0; y < world.height && y < H; ++y)
-    for (int x = 0; x < world.width && x < W; ++x)
-      report.learned[static_cast<std::size_t>(y) * world.width + x] = firmware->navigator().himm().occupied(x, y) ? 1 : 0;
+  const auto& himm = firmware->navigator().himm();
+  for (int y = 0; y < world.height && y < H; ++y) {
+    for (int x = 0; x < world.width && x < W; ++x) {
+      LearnedClass c = LearnedClass::free;
+      if (himm.occupied(x, y)) {
+        c = LearnedClass::obstacle;
+      } else if (himm.certainty(x, y) > 0) {
+        c = LearnedClass::uncertain;
+      }
+      report.learned[static_cast<std::size_t>(y) * world.width + x] = static_cast<std::uint8_t>(c);
+    }
+  }
   return report;
 }
 
@@ -223,18 +251,36 @@ SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, 
   SvgScene scene;
   scene.width_cells = world.width;
   scene.height_cells = world.height;
-  scene.title = "safepath demo: true world (grey), learned HIMM obstacles (black), trajectories";
+  scene.title =
+      "safepath demo: learned map (black obstacle, purple phantom = obstacle where the world is free, "
+      "light grey echoes below the obstacle threshold, grey true walls the map does not hold), "
+      "plans (thin), trajectories";
   scene.raster_rgb.resize(static_cast<std::size_t>(world.width) * world.height * 3);
   for (std::size_t i = 0; i < static_cast<std::size_t>(world.width) * world.height; ++i) {
-    const bool learned = !report.learned.empty() && report.learned[i];
+    const LearnedClass learned = report.learned.empty() ? LearnedClass::free : static_cast<LearnedClass>(report.learned[i]);
     const bool real = world.blocked[i] != 0;
     std::uint8_t* rgb = &scene.raster_rgb[i * 3];
-    rgb[0] = rgb[1] = rgb[2] = learned ? 25 : (real ? 180 : 255);
-    if (learned && !real) {
-      rgb[0] = 90;
-      rgb[1] = 90;
-      rgb[2] = 160;  // mapped where the world is free (sonar artefact)
+    const auto paint = [rgb](std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+      rgb[0] = r;
+      rgb[1] = g;
+      rgb[2] = b;
+    };
+    switch (learned) {
+      case LearnedClass::obstacle: real ? paint(25, 25, 25) : paint(130, 60, 170); break;
+      case LearnedClass::uncertain: real ? paint(150, 150, 150) : paint(215, 215, 215); break;
+      case LearnedClass::free: real ? paint(150, 150, 150) : paint(255, 255, 255); break;
     }
+  }
+  static const char* kPlanColours[] = {"#f08080", "#80a8f0", "#80d090", "#f0b060"};
+  for (const auto& plan : report.plans) {
+    SvgScene::Polyline line;
+    line.colour = kPlanColours[plan.leg % 4];
+    char label[48];
+    std::snprintf(label, sizeof label, "plan at %.0f s", plan.time_s);
+    line.label = label;
+    line.width_cells = 0.25;
+    line.points = plan.cells;
+    scene.polylines.push_back(line);
   }
   for (std::size_t leg = 0; leg < report.leg_starts.size(); ++leg) {
     SvgScene::Polyline line;
@@ -247,6 +293,9 @@ SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, 
     }
     scene.polylines.push_back(line);
   }
+  char closest[48];
+  std::snprintf(closest, sizeof closest, "closest %.3f m", report.min_clearance_m);
+  scene.markers.push_back({{report.closest_at.x / resolution_m, report.closest_at.y / resolution_m}, "#c000c0", closest});
   scene.markers.push_back({{start.x + 0.5, start.y + 0.5}, "#30d030", "S"});
   scene.markers.push_back({{goal.x + 0.5, goal.y + 0.5}, "#ff8c00", "G"});
   return scene;

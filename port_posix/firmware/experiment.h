@@ -50,6 +50,11 @@ struct ExperimentLeg {
   std::string end_state;
 };
 
+// What the robot's HIMM map says about a cell at the end of a run: free
+// (certainty 0, seen empty or never seen), uncertain (echoes below the
+// obstacle threshold), obstacle.
+enum class LearnedClass : std::uint8_t { free = 0, uncertain = 1, obstacle = 2 };
+
 struct ExperimentReport {
   std::string status;  // reached, no_path, fault, link_lost, time_limit, setup_error
   std::string error;
@@ -63,7 +68,14 @@ struct ExperimentReport {
   std::size_t ticks = 0;
   std::vector<Point2> trajectory;     // true positions, metres, map frame (y down)
   std::vector<std::size_t> leg_starts;
-  std::vector<std::uint8_t> learned;  // HIMM obstacle cells at the end, row-major
+  std::vector<std::uint8_t> learned;  // LearnedClass per cell at the end, row-major
+  struct PlanSnapshot {
+    double time_s = 0.0;
+    std::size_t leg = 0;
+    std::vector<Point2> cells;  // the plan's cells (cell units, centres)
+  };
+  std::vector<PlanSnapshot> plans;    // the plan at the start of each leg and every 30 s
+  Point2 closest_at{0.0, 0.0};        // where the closest approach happened (metres, map frame)
   std::uint32_t bad_packets = 0;      // the client's bad checksums and counts
   std::uint32_t link_losses = 0;
   std::uint32_t odometry_faults = 0;
