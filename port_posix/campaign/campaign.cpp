@@ -69,21 +69,23 @@ double median_of(std::vector<double> v) {
 
 }  // namespace
 
-CampaignSuite campaign_suite(const std::string& office_map_path) {
+CampaignSuite campaign_suite(const std::string& office_map_path, std::uint32_t suite_seed) {
+  const std::uint32_t base = 2 * (suite_seed - 1);  // suite 1: worlds 1 and 2
   CampaignSuite suite;
   std::vector<std::vector<CampaignPair>> by_family;
   MapLoadOptions load;
   const MapLoadResult office = load_map_file(office_map_path, load);
   if (office.ok) {
     suite.worlds.push_back(CampaignWorld{"office", "office", office.map});
-    by_family.push_back(draw_pairs(suite.worlds.back(), 0, 6, 1));
+    by_family.push_back(draw_pairs(suite.worlds.back(), 0, 6, suite_seed));
   }
   for (const char* family : {"rooms", "corridor", "warehouse", "clutter", "dead_ends", "u_traps"}) {
     std::vector<CampaignPair> pairs;
-    for (std::uint32_t seed = 1; seed <= 2; ++seed) {
+    for (std::uint32_t seed = base + 1; seed <= base + 2; ++seed) {
       suite.worlds.push_back(CampaignWorld{family, std::string(family) + "-" + std::to_string(seed), generated(family, seed)});
       const std::vector<CampaignPair> drawn = draw_pairs(suite.worlds.back(), suite.worlds.size() - 1, 2,
-                                                             static_cast<std::uint32_t>(1000 * suite.worlds.size() + seed));
+                                                             static_cast<std::uint32_t>(1000 * suite.worlds.size() + seed - base +
+                                                                                   100000 * base));
       pairs.insert(pairs.end(), drawn.begin(), drawn.end());
     }
     by_family.push_back(pairs);

@@ -35,7 +35,9 @@ struct CampaignSuite {
 // at 0.1 m (two worlds each, two pairs per world): 30 start/goal pairs.
 // Pairs are drawn by a fixed rule: both cells at least 0.4 m from every
 // wall, at least 5 m apart, joined for a 0.4 m radius in the true world.
-CampaignSuite campaign_suite(const std::string& office_map_path);
+// suite_seed 1 is the fixed suite; other values draw other generated worlds
+// and other pairs by the same rule (a holdout, for independent checks).
+CampaignSuite campaign_suite(const std::string& office_map_path, std::uint32_t suite_seed = 1);
 
 struct CampaignRun {
   std::size_t pair = 0;

@@ -27,6 +27,8 @@ void print_eval_help(std::FILE* out) {
                "  --seeds N          sonar noise seeds 1..N per pair (default 3)\n"
                "  --pairs N          only the first N pairs (default all 30; the order is\n"
                "                     round robin over the families)\n"
+               "  --suite-seed N     other generated worlds and pairs by the same rule (default 1,\n"
+               "                     the fixed suite): a holdout for independent checks\n"
                "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
                "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"
                "  --jobs N           runs in parallel (default: the number of cores)\n"
@@ -63,6 +65,7 @@ int run_eval_command(int argc, char** argv) {
   const unsigned cores = std::thread::hardware_concurrency();
   options.jobs = cores == 0 ? 2 : cores;
   bool json = false;
+  std::uint32_t suite_seed = 1;
   while (!args.empty() && args.error().empty()) {
     const std::string option = args.next();
     std::string value;
@@ -83,6 +86,10 @@ int run_eval_command(int argc, char** argv) {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 1000) args.fail("--pairs needs 1 to 1000");
       options.pair_limit = n;
+    } else if (option == "--suite-seed") {
+      if (!args.value_of(option, value)) break;
+      if (!parse_unsigned(value, n) || n < 1 || n > 100000) args.fail("--suite-seed needs 1 to 100000");
+      suite_seed = static_cast<std::uint32_t>(n);
     } else if (option == "--jobs") {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 64) args.fail("--jobs needs 1 to 64");
@@ -102,7 +109,7 @@ int run_eval_command(int argc, char** argv) {
   }
   if (!args.error().empty()) return usage_error(args.error());
 
-  const CampaignSuite suite = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map");
+  const CampaignSuite suite = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map", suite_seed);
   if (suite.pairs.empty()) {
     std::fprintf(stderr, "safepath eval: the campaign suite has no start/goal pairs (is %s readable?)\n",
                  SAFEPATH_WORLDS_DIR "/office.map");

@@ -34,6 +34,26 @@ TEST_CASE("Campaign suite: the office and six families, 30 pairs at least 5 m ap
   }
 }
 
+TEST_CASE("Campaign holdout: another suite seed draws other worlds and pairs by the same rule", "[posix][campaign]") {
+  const CampaignSuite fixed = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map", 1);
+  const CampaignSuite holdout = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map", 2);
+  REQUIRE(holdout.pairs.size() >= 30);
+  REQUIRE(holdout.worlds.size() == fixed.worlds.size());
+  std::size_t different_worlds = 0;
+  for (std::size_t w = 1; w < fixed.worlds.size(); ++w) different_worlds += fixed.worlds[w].map.blocked != holdout.worlds[w].map.blocked;
+  CHECK(different_worlds == fixed.worlds.size() - 1);  // every generated world differs; the office is the same
+  std::size_t different_pairs = 0;
+  for (std::size_t k = 0; k < 30; ++k)
+    different_pairs += fixed.pairs[k].start.x != holdout.pairs[k].start.x || fixed.pairs[k].goal.y != holdout.pairs[k].goal.y;
+  CHECK(different_pairs >= 25);
+  for (const CampaignPair& p : holdout.pairs) {
+    const GridMap& m = holdout.worlds[p.world].map;
+    CHECK_FALSE(m.is_blocked(p.start.x, p.start.y));
+    CHECK_FALSE(m.is_blocked(p.goal.x, p.goal.y));
+    CHECK(std::hypot(p.start.x - p.goal.x, p.start.y - p.goal.y) >= 50.0);
+  }
+}
+
 TEST_CASE("Campaign summary: round trips, contacts, the median back/there ratio and the worst clearance", "[posix][campaign]") {
   const auto run = [](const char* status, double there_s, double back_s, unsigned collisions, double clearance_m) {
     CampaignRun r;
