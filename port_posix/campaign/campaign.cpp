@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "core/planner.h"
+#include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
 
 namespace safepath::posix {
@@ -25,10 +26,7 @@ std::vector<CampaignPair> draw_pairs(const CampaignWorld& world, std::size_t wor
   HnnParams params;
   params.robot_radius_cells = kPairClearanceCells;
   planner->set_params(params);
-  planner->resize(world.map.width, world.map.height);
-  for (int y = 0; y < world.map.height; ++y)
-    for (int x = 0; x < world.map.width; ++x)
-      if (world.map.is_blocked(x, y)) planner->set_obstacle(Cell{x, y}, true);
+  load_obstacles(*planner, world.map);
   planner->update_map();
   std::mt19937 rng(seed);
   std::vector<CampaignPair> pairs;

@@ -13,8 +13,7 @@ using namespace safepath::posix;
 namespace {
 
 GridMap bordered(GridMap m) {
-  for (int x = 0; x < m.width; ++x) m.blocked[static_cast<std::size_t>(x)] = m.blocked[static_cast<std::size_t>(m.height - 1) * m.width + x] = 1;
-  for (int y = 0; y < m.height; ++y) m.blocked[static_cast<std::size_t>(y) * m.width] = m.blocked[static_cast<std::size_t>(y) * m.width + m.width - 1] = 1;
+  wall_in(m);
   return m;
 }
 
