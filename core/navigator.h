@@ -14,6 +14,7 @@
 #include "core/grid_pose.h"
 #include "core/occupancy_grid.h"
 #include "core/planner.h"
+#include "core/proximity_guard.h"
 #include "core/robot_data.h"
 #include "core/sonar_health.h"
 
@@ -52,6 +53,7 @@ struct NavigatorConfig {
   double forget_radius_m = 1.0;
   HimmConfig himm{};
   FollowerConfig follower{};
+  ProximityGuardConfig guard{};
   SonarHealthConfig sonar_health{};
   HnnParams hnn{};                  // robot_radius_cells is set from robot_radius_mm
   // 2 sweeps per decision over the cells up to 4 BFS classes beyond the
@@ -96,12 +98,16 @@ class Navigator {
   using PlannerType = PlannerT;
   static constexpr std::size_t kMaxReadingsPerTick = 32;
   static constexpr std::size_t kMaxDiscs = 32;
+  // Echoes the proximity guard remembers: 16 discs fire about 50 readings
+  // a second, most of them beyond its reach or without an echo.
+  static constexpr std::size_t kGuardEchoes = 64;
 
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
     config_.hnn.robot_radius_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
     himm_ = HimmGrid<W, H>(config.himm);
     sonar_health_.configure(config.sonar_health);
+    guard_.configure(config.guard, config.robot_radius_mm);
     for (int part = 0; part < 2; ++part) {
       const double flank = config_.beam_flank_rad * (part + 1) / 2.0;
       flank_cos_[part] = std::cos(flank);
@@ -113,6 +119,7 @@ class Navigator {
   }
   void reset_map() {
     himm_.clear();
+    guard_.clear();
     planner_.clear_map();
     // The whole-map distance transform now, at set-up, so the control
     // loop's ticks only redo what their sonar readings changed.
@@ -131,6 +138,7 @@ class Navigator {
   NavigatorOutput tick(const NavigatorInput& in) {
     NavigatorOutput out;
     pose_ = from_odometry(origin_, in.drive.odometry.x_mm, in.drive.odometry.y_mm, in.drive.odometry.theta_deg);
+    now_us_ = in.now_us;
     if (!in.link_up) {
       if (state_ == NavigatorState::navigating) state_ = NavigatorState::link_lost;
       out.state = state_;
@@ -204,6 +212,7 @@ class Navigator {
       const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
       // The axis: the heading turned by minus the mount's angle.
       const RayDirection axis = forward.turned(mount_cos_[r.disc], -mount_sin_[r.disc]);
+      if (r.range_mm < config_.sonar_health.no_echo_mm) guard_.add_echo(sx, sy, axis.dx, axis.dy, r.range_mm, in.now_us);
       const double range_cells = r.range_mm * 1e-3 / res;
       const double limit_cells = config_.sonar_limit_mm * 1e-3 / res;
       himm_.update(sx / res, sy / res, axis, range_cells, limit_cells, on_change);
@@ -272,7 +281,9 @@ class Navigator {
       state_ = NavigatorState::arrived;
       return;
     }
-    out.translation_mm_s = cmd.translation_mm_s;
+    // The guard may only lower the speed (it never turns).
+    const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_);
+    out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
     out.rotation_deg_s = cmd.rotation_deg_s;
   }
 
@@ -298,6 +309,8 @@ class Navigator {
   PlannerT planner_;
   HimmGrid<W, H> himm_;
   SonarHealth<kMaxDiscs> sonar_health_;
+  ProximityGuard<kGuardEchoes> guard_;
+  std::uint64_t now_us_ = 0;
   GridPose origin_{};
   GridPose pose_{};
   Cell goal_{0, 0};

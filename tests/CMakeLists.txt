@@ -21,6 +21,7 @@ add_executable(safepath_tests
   core/test_follower.cpp
   core/test_sonar_health.cpp
   core/test_navigator_speed.cpp
+  core/test_proximity_guard.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                   SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
@@ -82,6 +83,7 @@ safepath_cli_case(demo_json 0 stdout "\"legs\":[{\"reached\":true" demo --json -
 safepath_cli_case(eval_help 0 stdout "usage: safepath eval" eval --help)
 safepath_cli_case(eval_bad_seeds 2 stderr "--seeds needs 1 to 1000" eval --seeds 0)
 safepath_cli_case(eval_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --json)
+safepath_cli_case(eval_save_worlds_bad_dir 2 stderr "cannot write '/nonexistent-safepath-dir/office.map'" eval --save-worlds /nonexistent-safepath-dir --pairs 1 --seeds 1)
 safepath_cli_case(demo_bad_start 2 stderr "start and goal must be free cells" demo --start 0,0)
 safepath_cli_case(sim_help 0 stdout "usage: safepath sim" sim --help)
 safepath_cli_case(run_help 0 stdout "usage: safepath run" run --help)

@@ -11,9 +11,12 @@ set(SAFEPATH_BOARD mps2)
 set(SAFEPATH_CLOCK_MHZ 48)
 set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 4800000)
-# Not met (5,515,560 on 2026-12-15): reported, not enforced. The regression
-# ceiling, enforced, is that worst tick plus about 7%; QEMU's instruction
-# counts are exact, so any growth past it is a real regression.
+# Not met: reported, not enforced. The regression ceiling, enforced, is the
+# worst tick plus about 7%; QEMU's instruction counts are exact, so any
+# growth past it is a real regression. Raised from 5,900,000 when the
+# proximity guard (core/proximity_guard.h) came in: in emulated float it
+# costs about 0.2 M instructions a tick (worst tick 5,971,280 over the
+# re-recorded run).
 set(SAFEPATH_ENFORCE_TICK_BUDGET OFF CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
-set(SAFEPATH_TICK_CEILING 5900000)
+set(SAFEPATH_TICK_CEILING 6400000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

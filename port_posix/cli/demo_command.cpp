@@ -6,6 +6,7 @@
 
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
+#include "port_posix/cli/contact_json.h"
 #include "port_posix/cli/plan_options.h"
 #include "port_posix/firmware/experiment.h"
 #include "port_posix/output/json_writer.h"
@@ -151,6 +152,7 @@ int run_demo_command(int argc, char** argv) {
     j.key("collisions").value(static_cast<unsigned>(report.collisions));
     j.key("min_clearance_m").value(report.min_clearance_m, 3);
     j.key("min_body_clearance_m").value(report.min_clearance_m, 3);  // the robot's disc edge to the true world
+    write_contacts(j, report.contacts);
     j.key("overruns").value(static_cast<unsigned>(report.overruns));
     j.key("tick_us_median").value(report.tick_us_median, 1);
     j.key("tick_us_max").value(report.tick_us_max, 1);

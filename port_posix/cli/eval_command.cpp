@@ -3,12 +3,14 @@
 // of worlds, pairs and seeds, and the table says whether the robot stayed
 // clear of every wall and came back.
 #include <cstdio>
+#include <fstream>
 #include <string>
 #include <thread>
 
 #include "port_posix/campaign/campaign.h"
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
+#include "port_posix/cli/contact_json.h"
 #include "port_posix/output/json_writer.h"
 
 namespace safepath::posix {
@@ -33,6 +35,9 @@ void print_eval_help(std::FILE* out) {
                "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"
                "  --jobs N           runs in parallel (default: the number of cores)\n"
                "  --json             one JSON object: every run and the summary\n"
+               "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"
+               "                     so one run can be replayed and drawn with\n"
+               "                     'safepath demo --world DIR/<world>.map --start X,Y --goal X,Y --seed N'\n"
                "  -h, --help         this text\n"
                "\n"
                "Progress goes to stderr, one line per run. Exit status: 0 every round trip\n"
@@ -66,6 +71,7 @@ int run_eval_command(int argc, char** argv) {
   options.jobs = cores == 0 ? 2 : cores;
   bool json = false;
   std::uint32_t suite_seed = 1;
+  std::string save_worlds_dir;
   while (!args.empty() && args.error().empty()) {
     const std::string option = args.next();
     std::string value;
@@ -103,6 +109,9 @@ int run_eval_command(int argc, char** argv) {
       options.experiment.sonar_faults = true;
     } else if (option == "--json") {
       json = true;
+    } else if (option == "--save-worlds") {
+      if (!args.value_of(option, save_worlds_dir)) break;
+      if (save_worlds_dir.empty()) args.fail("--save-worlds needs a directory");
     } else {
       args.fail("unknown option '" + option + "'");
     }
@@ -114,6 +123,18 @@ int run_eval_command(int argc, char** argv) {
     std::fprintf(stderr, "safepath eval: the campaign suite has no start/goal pairs (is %s readable?)\n",
                  SAFEPATH_WORLDS_DIR "/office.map");
     return kExitUsage;
+  }
+  if (!save_worlds_dir.empty()) {
+    for (const CampaignWorld& w : suite.worlds) {
+      const std::string path = save_worlds_dir + "/" + w.name + ".map";
+      std::ofstream file(path, std::ios::binary);
+      file << to_map_text(w.map);
+      file.close();
+      if (!file) {
+        std::fprintf(stderr, "safepath eval: cannot write '%s' (does the directory exist?)\n", path.c_str());
+        return kExitUsage;
+      }
+    }
   }
   const auto label = [&](const CampaignRun& run) {
     const CampaignPair& p = suite.pairs[run.pair];
@@ -147,6 +168,7 @@ int run_eval_command(int argc, char** argv) {
       j.end_array();
       j.key("collisions").value(static_cast<unsigned>(r.collisions));
       j.key("min_body_clearance_m").value(r.min_clearance_m, 3);
+      write_contacts(j, r.contacts);
       j.key("plan_through_obstacle_ticks").value(static_cast<unsigned>(r.plan_through_obstacle_ticks));
       j.key("ticks").value(r.ticks).key("tick_us_median").value(r.tick_us_median, 1).key("tick_us_max").value(r.tick_us_max, 1);
       j.end_object();

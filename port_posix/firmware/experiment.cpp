@@ -34,6 +34,29 @@ bool plan_crosses_obstacle(const PlannerT& planner, const GridMap& world) {
   return false;
 }
 
+// The point of the true world's obstacles nearest to `p` (map frame,
+// metres), searched within 1 m; the world's edge counts as an obstacle.
+Point2 nearest_obstacle_point(const GridMap& world, double res, Point2 p) {
+  const int reach = static_cast<int>(std::ceil(1.0 / res));
+  const int cx0 = static_cast<int>(std::floor(p.x / res));
+  const int cy0 = static_cast<int>(std::floor(p.y / res));
+  Point2 best = p;
+  double best_d = 1e9;
+  for (int cy = cy0 - reach; cy <= cy0 + reach; ++cy) {
+    for (int cx = cx0 - reach; cx <= cx0 + reach; ++cx) {
+      const bool wall = cx < 0 || cy < 0 || cx >= world.width || cy >= world.height || world.is_blocked(cx, cy);
+      if (!wall) continue;
+      const Point2 q{std::clamp(p.x, cx * res, (cx + 1) * res), std::clamp(p.y, cy * res, (cy + 1) * res)};
+      const double d = std::hypot(q.x - p.x, q.y - p.y);
+      if (d < best_d) {
+        best_d = d;
+        best = q;
+      }
+    }
+  }
+  return best;
+}
+
 template <int W, int H>
 ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& o) {
   ExperimentReport report;
@@ -94,6 +117,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     csv << "time_s,x_m,y_m,heading_deg,cmd_mm_s,cmd_deg_s,tick_us,sweeps,state,plan,link\n";
   }
   std::vector<double> tick_us;
+  std::vector<std::uint8_t> ever_obstacle(static_cast<std::size_t>(world.width) * world.height, 0);
   report.min_clearance_m = sim.clearance_m();
   std::uint64_t next_snapshot_us = 0;
   auto map_point = [&](const TruePose& p) { return Point2{p.x_m, world.height * res - p.y_m}; };
@@ -119,7 +143,30 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       if (r.bytes == 0) break;
       sim.receive(buffer, r.bytes, sim_us);
     }
+    const std::uint32_t contacts_before = sim.contacts();
+    const double speed_before_mm_s = sim.speed_mm_s();
     sim.advance(sim_us);
+    if (sim.contacts() > contacts_before && report.contacts.size() < 8) {
+      ContactReport c;
+      c.time_s = static_cast<double>(sim_us) * 1e-6;
+      c.at = map_point(sim.pose());
+      c.touched = nearest_obstacle_point(world, res, c.at);
+      const double heading_map = -sim.pose().theta_rad;  // y down: clockwise as drawn
+      c.heading_deg = heading_map * 180.0 / kPiValue;
+      c.speed_mm_s = speed_before_mm_s;
+      const double to_touched = std::atan2(c.touched.y - c.at.y, c.touched.x - c.at.x);
+      c.bearing_deg = -wrap_angle(to_touched - heading_map) * 180.0 / kPiValue;
+      const int tx = std::min(static_cast<int>(c.touched.x / res), world.width - 1);
+      const int ty = std::min(static_cast<int>(c.touched.y / res), world.height - 1);
+      const auto& himm = firmware->navigator().himm();
+      if (tx >= 0 && ty >= 0 && tx < W && ty < H) {
+        c.learned = himm.occupied(tx, ty) ? LearnedClass::obstacle
+                                          : (himm.certainty(tx, ty) > 0 ? LearnedClass::uncertain : LearnedClass::free);
+      }
+      c.was_obstacle = ever_obstacle[static_cast<std::size_t>(ty) * world.width + tx] != 0;
+      c.plan_crossed = plan_crosses_obstacle(firmware->navigator().planner(), world);
+      report.contacts.push_back(c);
+    }
     auto& out = sim.outgoing();
     std::size_t sent = 0;
     while (sent < out.size()) {
@@ -147,6 +194,16 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     // Firmware side: one 0.1 s tick.
     const TickRecord r = firmware->tick(sim_us);
     ++report.ticks;
+    {  // which cells near the robot the learned map has held as obstacles
+      const auto& himm = firmware->navigator().himm();
+      const int reach = static_cast<int>(std::ceil(2.0 / res));
+      const int rx = static_cast<int>(here.x / res), ry = static_cast<int>(here.y / res);
+      for (int y = std::max(0, ry - reach); y <= std::min({ry + reach, world.height - 1, H - 1}); ++y) {
+        for (int x = std::max(0, rx - reach); x <= std::min({rx + reach, world.width - 1, W - 1}); ++x) {
+          if (himm.occupied(x, y)) ever_obstacle[static_cast<std::size_t>(y) * world.width + x] = 1;
+        }
+      }
+    }
     report.dead_discs = r.output.dead_discs;
     tick_us.push_back(r.compute_us);
     const auto& planner = firmware->navigator().planner();

@@ -55,11 +55,25 @@ struct ExperimentLeg {
 // obstacle threshold), obstacle.
 enum class LearnedClass : std::uint8_t { free = 0, uncertain = 1, obstacle = 2 };
 
+// One contact with the true world: where and how the robot touched it.
+struct ContactReport {
+  double time_s = 0.0;            // simulated time since the start
+  Point2 at{0.0, 0.0};            // robot centre, metres, map frame (y down)
+  Point2 touched{0.0, 0.0};       // nearest obstacle point (same frame)
+  double heading_deg = 0.0;       // map frame, clockwise from +x as drawn (y down)
+  double speed_mm_s = 0.0;        // forward speed just before the contact
+  double bearing_deg = 0.0;       // touched point from the heading, positive to the robot's left
+  LearnedClass learned = LearnedClass::free;  // the touched cell in the learned map at that moment
+  bool was_obstacle = false;      // the learned map had held the touched cell as an obstacle (seen within 2 m)
+  bool plan_crossed = false;      // the last plan crossed a true obstacle cell
+};
+
 struct ExperimentReport {
   std::string status;  // reached, no_path, fault, link_lost, time_limit, setup_error
   std::string error;
   std::vector<ExperimentLeg> legs;
   std::uint32_t collisions = 0;       // contacts in the simulator
+  std::vector<ContactReport> contacts;  // the first few, in order (at most 8)
   double min_clearance_m = 0.0;       // robot edge to the nearest wall
   std::uint32_t overruns = 0;         // ticks that finished after their deadline (real time)
   double tick_us_median = 0.0;

@@ -164,6 +164,16 @@ MapLoadResult parse_map_text(const std::string& content, const MapLoadOptions& o
   return failure("unknown map format: expected a MovingAI .map ('type ...') or a PGM (P2/P5)");
 }
 
+std::string to_map_text(const GridMap& map) {
+  std::string text = "type octile\nheight " + std::to_string(map.height) + "\nwidth " + std::to_string(map.width) + "\nmap\n";
+  text.reserve(text.size() + static_cast<std::size_t>(map.width + 1) * static_cast<std::size_t>(map.height));
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) text += map.is_blocked(x, y) ? '@' : '.';
+    text += '\n';
+  }
+  return text;
+}
+
 MapLoadResult load_map_file(const std::string& path, const MapLoadOptions& options) {
   std::ifstream file(path, std::ios::binary);
   if (!file) return failure("cannot open map file '" + printable(path, 200) + "'");

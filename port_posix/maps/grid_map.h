@@ -33,4 +33,8 @@ struct MapLoadOptions {
 MapLoadResult load_map_file(const std::string& path, const MapLoadOptions& options);
 MapLoadResult parse_map_text(const std::string& content, const MapLoadOptions& options);
 
+// The map as MovingAI .map text ('.' free, '@' obstacle), which
+// parse_map_text reads back to the same cells.
+std::string to_map_text(const GridMap& map);
+
 }  // namespace safepath::posix

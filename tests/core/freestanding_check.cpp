@@ -48,6 +48,7 @@ int safepath_freestanding_client_check() {
 #include "core/follower.h"
 #include "core/grid_pose.h"
 #include "core/navigator.h"
+#include "core/proximity_guard.h"
 #include "hal/firmware_loop.h"
 #include "core/occupancy_grid.h"
 

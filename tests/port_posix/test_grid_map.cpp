@@ -114,3 +114,15 @@ TEST_CASE("Random and mutated map files never crash the loader", "[posix][maps][
     }
   }
 }
+
+TEST_CASE("to_map_text writes a MovingAI map that reads back to the same cells", "[posix][map]") {
+  const auto r = parse_map_text("type octile\nheight 2\nwidth 4\nmap\n.GS@\nTWO.\n", MapLoadOptions{});
+  REQUIRE(r.ok);
+  const std::string text = to_map_text(r.map);
+  CHECK(text == "type octile\nheight 2\nwidth 4\nmap\n...@\n@@@.\n");
+  const auto back = parse_map_text(text, MapLoadOptions{});
+  REQUIRE(back.ok);
+  CHECK(back.map.width == r.map.width);
+  CHECK(back.map.height == r.map.height);
+  CHECK(back.map.blocked == r.map.blocked);
+}
