@@ -64,6 +64,7 @@ constexpr std::uint8_t kObstacle = 1u << 0;  // obstacle in the map (or the bord
 constexpr std::uint8_t kGrown = 1u << 1;     // free in the map but closer than the robot radius
 constexpr std::uint8_t kBlocked = kObstacle | kGrown;
 constexpr std::uint8_t kReached = 1u << 2;   // reached by the CDT search from the current goal
+constexpr std::uint8_t kProven = 1u << 3;    // the robot's centre has been here: never grown into C-space
 constexpr std::uint8_t kDiagonalShift = 4;   // bits 4..7: diagonal direction 4..7 is legal
 constexpr std::uint8_t diagonal_bit(int direction) {
   return static_cast<std::uint8_t>(1u << (kDiagonalShift + direction - kOrthogonalCount));

@@ -49,7 +49,10 @@ struct NavigatorConfig {
   std::int16_t search_turn_deg_s = 30;
   // Half-way through that search, forget what was mapped within this radius
   // (sonar artefacts can box the robot in); turning in place re-maps it
-  // from fresh readings before the robot moves again.
+  // from fresh readings before the robot moves again. When the search
+  // fails again for the same goal, the radius doubles (a phantom that
+  // closes a doorway can be metres away), up to the whole map; the robot's
+  // trail is never forgotten. no_path only after the whole map was.
   double forget_radius_m = 1.0;
   HimmConfig himm{};
   FollowerConfig follower{};
@@ -101,6 +104,7 @@ class Navigator {
   // Echoes the proximity guard remembers: 16 discs fire about 50 readings
   // a second, most of them beyond its reach or without an echo.
   static constexpr std::size_t kGuardEchoes = 64;
+  static constexpr int kMaxChordSteps = 64;  // half-cell steps of the look-ahead chord
 
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
@@ -120,6 +124,7 @@ class Navigator {
   void reset_map() {
     himm_.clear();
     guard_.clear();
+    trail_x_cells_ = trail_y_cells_ = -1e9;
     planner_.clear_map();
     // The whole-map distance transform now, at set-up, so the control
     // loop's ticks only redo what their sonar readings changed.
@@ -132,6 +137,8 @@ class Navigator {
     goal_ = goal;
     state_ = NavigatorState::navigating;
     failed_ticks_ = 0;
+    forget_level_ = 0;
+    forgot_whole_map_ = false;
   }
   void cancel() { state_ = NavigatorState::idle; }
 
@@ -227,6 +234,14 @@ class Navigator {
       }
     }
     himm_.clear_disc(pose_.x_m / res, pose_.y_m / res, config_.robot_radius_mm * 1e-3 / res, on_change);
+    // The trail, again only once the robot has moved a quarter cell.
+    const double moved_x = pose_.x_m / res - trail_x_cells_, moved_y = pose_.y_m / res - trail_y_cells_;
+    if (moved_x * moved_x + moved_y * moved_y >= 0.0625) {
+      trail_x_cells_ = pose_.x_m / res;
+      trail_y_cells_ = pose_.y_m / res;
+      himm_.mark_trail(trail_x_cells_, trail_y_cells_, config_.robot_radius_mm * 1e-3 / res, on_change);
+      mark_proven(trail_x_cells_, trail_y_cells_);
+    }
     mounts_ = in.mounts;
     mount_count_ = in.mount_count;
     return changed;
@@ -261,10 +276,17 @@ class Navigator {
       ++failed_ticks_;
       if (failed_ticks_ == config_.no_path_patience_ticks / 2) {
         const auto on_change = [this](int x, int y) { planner_.set_obstacle(Cell{x, y}, himm_.occupied(x, y)); };
-        himm_.clear_disc(pose_.x_m / res_m(), pose_.y_m / res_m(), config_.forget_radius_m / res_m(), on_change);
+        himm_.clear_disc(pose_.x_m / res_m(), pose_.y_m / res_m(), forget_radius_m() / res_m(), on_change);
+        if (forget_level_ < kMaxForgetLevel) ++forget_level_;
+        forgot_whole_map_ = forgot_whole_map_ || forget_covers_map(forget_radius_m_at(forget_level_ - 1));
       }
       if (failed_ticks_ >= config_.no_path_patience_ticks) {
-        state_ = NavigatorState::no_path;
+        if (forgot_whole_map_) {
+          state_ = NavigatorState::no_path;
+        } else {
+          failed_ticks_ = 0;  // search again, forgetting wider half-way
+          out.rotation_deg_s = config_.search_turn_deg_s;
+        }
       } else {
         out.rotation_deg_s = config_.search_turn_deg_s;
       }
@@ -272,8 +294,13 @@ class Navigator {
     }
     failed_ticks_ = 0;
     const auto& path = planner_.path();
-    const std::size_t ahead = static_cast<std::size_t>(config_.lookahead_cells);
-    const Cell target = planner_.path_cell(path.size() - 1 < ahead ? path.size() - 1 : ahead);
+    std::size_t ahead = static_cast<std::size_t>(config_.lookahead_cells);
+    if (ahead > path.size() - 1) ahead = path.size() - 1;
+    // Aim at the farthest look-ahead cell the straight line to which stays
+    // in free C-space: round a corner the chord to a far cell cuts it, and
+    // the disc with it, by up to a cell or more.
+    while (ahead > 1 && !chord_free(planner_.path_cell(ahead))) --ahead;
+    const Cell target = planner_.path_cell(ahead);
     const double res = config_.resolution_m;
     const FollowerCommand cmd = follow(pose_, (target.x + 0.5) * res, (target.y + 0.5) * res, (goal.x + 0.5) * res,
                                        (goal.y + 0.5) * res, free_ahead_mm(), config_.follower);
@@ -285,6 +312,53 @@ class Navigator {
     const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_);
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
     out.rotation_deg_s = cmd.rotation_deg_s;
+  }
+
+  double forget_radius_m_at(int level) const {
+    double r = config_.forget_radius_m > 0.0 ? config_.forget_radius_m : res_m();
+    for (int k = 0; k < level; ++k) r *= 2.0;
+    return r;
+  }
+  double forget_radius_m() const { return forget_radius_m_at(forget_level_); }
+  // A disc of this radius around the robot covers every cell of the map.
+  bool forget_covers_map(double radius_m) const {
+    const double w = static_cast<double>(W) * res_m(), h = static_cast<double>(H) * res_m();
+    return radius_m * radius_m >= w * w + h * h;
+  }
+
+  // The cells within 0.75 cell of the robot's centre (cell units): the
+  // centre's trail, thick enough that its diagonal steps stay legal.
+  void mark_proven(double cx, double cy) {
+    constexpr double kReach = 0.75;
+    for (int y = static_cast<int>(std::floor(cy - kReach)); y <= static_cast<int>(std::floor(cy + kReach)); ++y) {
+      for (int x = static_cast<int>(std::floor(cx - kReach)); x <= static_cast<int>(std::floor(cx + kReach)); ++x) {
+        const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
+        if (ddx * ddx + ddy * ddy <= kReach * kReach && !himm_.occupied(x, y)) planner_.set_proven(Cell{x, y});
+      }
+    }
+  }
+
+  // True when the segment from the robot's centre to the centre of `to`
+  // crosses no blocked (C-space) cell other than the robot's own (which may
+  // be inside C-space near a wall). Half-cell steps; bounded by the
+  // look-ahead.
+  bool chord_free(Cell to) const {
+    // Float: the M4F's FPU is single precision, and cells are small numbers.
+    const float res = static_cast<float>(config_.resolution_m);
+    const float x0 = static_cast<float>(pose_.x_m) / res, y0 = static_cast<float>(pose_.y_m) / res;
+    const float dx = static_cast<float>(to.x) + 0.5f - x0, dy = static_cast<float>(to.y) + 0.5f - y0;
+    const float span = (dx < 0 ? -dx : dx) > (dy < 0 ? -dy : dy) ? (dx < 0 ? -dx : dx) : (dy < 0 ? -dy : dy);
+    const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
+    int steps = static_cast<int>(span * 2.0f) + 1;
+    if (steps > kMaxChordSteps) steps = kMaxChordSteps;
+    const float step_x = dx / static_cast<float>(steps), step_y = dy / static_cast<float>(steps);
+    for (int k = 1; k <= steps; ++k) {
+      const float px = x0 + step_x * static_cast<float>(k), py = y0 + step_y * static_cast<float>(k);
+      const Cell c{static_cast<std::int32_t>(px < 0.0f ? -1 : static_cast<int>(px)), static_cast<std::int32_t>(py < 0.0f ? -1 : static_cast<int>(py))};
+      if (c.x == here.x && c.y == here.y) continue;
+      if (planner_.blocked(c)) return false;
+    }
+    return true;
   }
 
   // The robot's own cell can fall inside grown C-space (near a wall): plan
@@ -316,6 +390,12 @@ class Navigator {
   Cell goal_{0, 0};
   NavigatorState state_ = NavigatorState::idle;
   std::uint32_t failed_ticks_ = 0;
+  // Forgetting rounds for this goal: each doubles the radius.
+  static constexpr int kMaxForgetLevel = 24;
+  int forget_level_ = 0;
+  bool forgot_whole_map_ = false;
+  double trail_x_cells_ = -1e9;  // where the trail was last marked (cells)
+  double trail_y_cells_ = -1e9;
   double last_range_mm_[kMaxDiscs] = {};
   double mount_cos_[kMaxDiscs] = {};
   double mount_sin_[kMaxDiscs] = {};

@@ -99,26 +99,56 @@ class HimmGrid {
     return true;
   }
 
-  // The robot stands here: its cells are free whatever the sonar said.
+  // The robot's body covers these cells now: they are verified free, and
+  // no sonar reading raises them again (a doorway the robot came through
+  // stays open). Only cells whose whole square lies inside the disc are
+  // marked, so an obstacle's edge cell never is. Their certainty drops to 0.
   template <typename OnChange>
-  void clear_disc(double cx, double cy, double radius_cells, OnChange&& on_change) {
-    const int r = static_cast<int>(std::ceil(radius_cells));
+  void mark_trail(double cx, double cy, double radius_cells, OnChange&& on_change) {
+    const double inner = radius_cells - 0.7072;  // the cell's half diagonal
+    if (!(inner > 0.0)) return;
+    const int r = static_cast<int>(std::ceil(inner));
     for (int y = static_cast<int>(cy) - r; y <= static_cast<int>(cy) + r; ++y) {
       for (int x = static_cast<int>(cx) - r; x <= static_cast<int>(cx) + r; ++x) {
         if (!inside(x, y)) continue;
         const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
-        if (ddx * ddx + ddy * ddy > radius_cells * radius_cells) continue;
+        if (ddx * ddx + ddy * ddy > inner * inner) continue;
+        set(x, y, 0, on_change);
+        certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kTrailBit);
+      }
+    }
+  }
+  bool trail(int x, int y) const { return (certainty_[index(x, y)] & kTrailBit) != 0; }
+
+  // The robot stands here: its cells are free whatever the sonar said.
+  template <typename OnChange>
+  void clear_disc(double cx, double cy, double radius_cells, OnChange&& on_change) {
+    // Bounded by the grid whatever the radius (a forgetting disc may cover it all).
+    const double bounded = radius_cells < static_cast<double>(W + H) ? radius_cells : static_cast<double>(W + H);
+    const int r = static_cast<int>(std::ceil(bounded));
+    const int y0 = static_cast<int>(cy) - r < 0 ? 0 : static_cast<int>(cy) - r;
+    const int y1 = static_cast<int>(cy) + r > H - 1 ? H - 1 : static_cast<int>(cy) + r;
+    const int x0 = static_cast<int>(cx) - r < 0 ? 0 : static_cast<int>(cx) - r;
+    const int x1 = static_cast<int>(cx) + r > W - 1 ? W - 1 : static_cast<int>(cx) + r;
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) {
+        const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
+        if (ddx * ddx + ddy * ddy > bounded * bounded) continue;
         set(x, y, 0, on_change);
       }
     }
   }
 
-  std::uint8_t certainty(int x, int y) const { return certainty_[index(x, y)]; }
-  bool occupied(int x, int y) const { return certainty_[index(x, y)] >= config_.obstacle_threshold; }
+  std::uint8_t certainty(int x, int y) const { return value(index(x, y)); }
+  bool occupied(int x, int y) const { return value(index(x, y)) >= config_.obstacle_threshold; }
   static bool inside(int x, int y) { return x >= 0 && y >= 0 && x < W && y < H; }
 
  private:
   static std::size_t index(int x, int y) { return static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x); }
+  // The top bit of a cell's byte marks the robot's trail; the certainty
+  // (0..15) is the rest.
+  static constexpr std::uint8_t kTrailBit = 0x80;
+  std::uint8_t value(std::size_t i) const { return static_cast<std::uint8_t>(certainty_[i] & ~kTrailBit); }
 
   // 32.32 fixed point, floored: exact for any coordinate a grid of this
   // size can hold (|v| < 2^31 cells); far outside values saturate, which
@@ -142,24 +172,28 @@ class HimmGrid {
 
   template <typename OnChange>
   void set(int x, int y, int value, OnChange& on_change) {
-    const int clipped = value < 0 ? 0 : (value > config_.max_certainty ? config_.max_certainty : value);
+    const int top = config_.max_certainty < 0x7F ? config_.max_certainty : 0x7F;  // below the trail bit
+    const int clipped = value < 0 ? 0 : (value > top ? top : value);
     const bool was = occupied(x, y);
-    certainty_[index(x, y)] = static_cast<std::uint8_t>(clipped);
+    const std::size_t i = index(x, y);
+    certainty_[i] = static_cast<std::uint8_t>((certainty_[i] & kTrailBit) | clipped);
     if (was != occupied(x, y)) on_change(x, y);
   }
 
   template <typename OnChange>
   void lower(int x, int y, OnChange& on_change) {
-    set(x, y, certainty_[index(x, y)] - config_.decrement, on_change);
+    set(x, y, value(index(x, y)) - config_.decrement, on_change);
   }
 
   // Growth-rate operator: temporary value + 0.5 * each of the 8 neighbours.
+  // A trail cell is never raised: the robot's body has been there.
   template <typename OnChange>
   void raise(int x, int y, OnChange& on_change) {
-    int twice = 2 * (certainty_[index(x, y)] + config_.increment);
+    if (trail(x, y)) return;
+    int twice = 2 * (value(index(x, y)) + config_.increment);
     for (int ny = y - 1; ny <= y + 1; ++ny)
       for (int nx = x - 1; nx <= x + 1; ++nx)
-        if ((nx != x || ny != y) && inside(nx, ny)) twice += certainty_[index(nx, ny)];
+        if ((nx != x || ny != y) && inside(nx, ny)) twice += value(index(nx, ny));
     set(x, y, twice / 2, on_change);
   }
 

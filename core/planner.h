@@ -197,6 +197,23 @@ class Planner {
     return true;
   }
   bool obstacle(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kObstacle); }
+  // The robot's centre has stood in this cell, so a robot centred here fits:
+  // C-space never blocks it (an obstacle still does). A doorway the robot
+  // came through stays passable on the way back, however the sonar
+  // re-maps its jambs. false when outside the map. Cleared with the map.
+  bool set_proven(Cell c) {
+    if (!contains(c)) return false;
+    std::uint8_t& f = flags_[Shape::index(c)];
+    if (f & cell_flag::kProven) return true;
+    f = static_cast<std::uint8_t>(f | cell_flag::kProven);
+    map_dirty_ = true;
+    if (c.x + 1 < dirty_x0_) dirty_x0_ = c.x + 1;
+    if (c.x + 1 > dirty_x1_) dirty_x1_ = c.x + 1;
+    if (c.y + 1 < dirty_y0_) dirty_y0_ = c.y + 1;
+    if (c.y + 1 > dirty_y1_) dirty_y1_ = c.y + 1;
+    return true;
+  }
+  bool proven(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kProven); }
 
   // Makes the next decision redo everything (EDT, CDT, cold field), as if
   // the whole map had changed; benchmarks use it to time full replans.
@@ -411,8 +428,9 @@ class Planner {
       const DistSq* __restrict dist_sq = dist_sq_ + y * kStride;
       for (std::size_t x = first_column; x <= last_column; ++x) {
         const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[x] & cell_flag::kObstacle);
-        const std::uint8_t grown = (!obstacle && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
-        flags[x] = static_cast<std::uint8_t>(obstacle | grown);
+        const std::uint8_t proven = static_cast<std::uint8_t>(flags[x] & cell_flag::kProven);
+        const std::uint8_t grown = (!obstacle && !proven && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
+        flags[x] = static_cast<std::uint8_t>(obstacle | proven | grown);
       }
     }
     // Diagonal legality: the diagonal cell and both cells beside the move

@@ -1,5 +1,9 @@
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+
 #include "core/occupancy_grid.h"
 
 using safepath::HimmGrid;
@@ -50,4 +54,65 @@ TEST_CASE("HIMM: readings at or beyond the limit clear but mark nothing, the rob
   CHECK(g.certainty(10, 5) == 0);
   CHECK_FALSE(g.occupied(10, 5));
   CHECK(flips == 2);
+}
+
+// The robot's trail: cells its body covered are verified free; no sequence
+// of readings raises them again, while the certainty beside the trail still
+// grows and the trail survives a forgetting disc.
+TEST_CASE("HIMM: a trail stays free under any sequence of readings", "[core][himm][trail][property]") {
+  static HimmGrid<40, 40> g;
+  std::mt19937 rng(1218);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int world = 0; world < 20; ++world) {
+    g.clear();
+    // A trail: the robot's centre along a random walk, radius 2.5 cells.
+    double cx = 20.0, cy = 20.0;
+    for (int step = 0; step < 30; ++step) {
+      cx = std::clamp(cx + (unit(rng) - 0.5) * 2.0, 4.0, 36.0);
+      cy = std::clamp(cy + (unit(rng) - 0.5) * 2.0, 4.0, 36.0);
+      g.mark_trail(cx, cy, 2.5, ignore);
+    }
+    int trail_cells = 0;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) trail_cells += g.trail(x, y) ? 1 : 0;
+    REQUIRE(trail_cells > 0);
+    // Random readings from anywhere, echoes at any range.
+    for (int k = 0; k < 2000; ++k) {
+      const double sx = 1.0 + unit(rng) * 38.0, sy = 1.0 + unit(rng) * 38.0;
+      const double angle = unit(rng) * 6.283185307179586;
+      const double range = unit(rng) * 20.0;
+      g.update(sx, sy, angle, range, 15.0, ignore);
+    }
+    g.clear_disc(20.0, 20.0, 8.0, ignore);  // forgetting keeps the trail
+    int raised_on_trail = 0, trail_after = 0, raised_elsewhere = 0;
+    for (int y = 0; y < 40; ++y) {
+      for (int x = 0; x < 40; ++x) {
+        if (g.trail(x, y)) {
+          ++trail_after;
+          raised_on_trail += g.certainty(x, y) > 0 ? 1 : 0;
+        } else {
+          raised_elsewhere += g.certainty(x, y) > 0 ? 1 : 0;
+        }
+      }
+    }
+    CHECK(trail_after == trail_cells);
+    CHECK(raised_on_trail == 0);
+    CHECK(raised_elsewhere > 0);  // the readings did mark the rest of the grid
+  }
+}
+
+TEST_CASE("HIMM: only cells wholly inside the robot's disc join the trail", "[core][himm][trail]") {
+  HimmGrid<20, 20> g;
+  g.mark_trail(10.0, 10.0, 2.5, ignore);  // centre on a cell corner
+  for (int y = 0; y < 20; ++y) {
+    for (int x = 0; x < 20; ++x) {
+      // Farthest corner of the cell from the centre.
+      const double fx = std::max(std::fabs(x - 10.0), std::fabs(x + 1 - 10.0));
+      const double fy = std::max(std::fabs(y - 10.0), std::fabs(y + 1 - 10.0));
+      if (g.trail(x, y)) CHECK(fx * fx + fy * fy <= 2.5 * 2.5 + 1e-9);
+    }
+  }
+  CHECK(g.trail(9, 9));
+  CHECK(g.trail(10, 10));
+  CHECK_FALSE(g.trail(12, 10));  // its far corner is 3 cells out
 }

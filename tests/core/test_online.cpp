@@ -119,3 +119,55 @@ TEST_CASE("Warm start keeps improving the field when the map is unchanged", "[co
   REQUIRE(planner->plan(start, goal, one) != PlanStatus::bad_params);
   CHECK(planner->field_sweeps() <= 1);
 }
+
+// Cells the robot's centre has stood in (set_proven) are never grown into
+// C-space, so a narrow passage it came through stays open however the
+// walls beside it are re-mapped; an obstacle there still blocks. With them,
+// on-line, the field keeps no local maxima on every layout.
+TEMPLATE_TEST_CASE("Proven cells: never grown, still blocked by an obstacle, no local maxima on-line", "[core][online][proven]",
+                   FastPlanner, CompactPlanner, CompactFpuPlanner) {
+  auto planner = std::make_unique<TestType>();
+  HnnParams params;
+  params.robot_radius_cells = 3.0;
+  REQUIRE(planner->set_params(params) == ParamCheck::ok);
+  // A wall across the map with a gap 4 cells wide (x 18..21): closed in
+  // C-space for radius 3.
+  planner->clear_map();
+  for (int x = 0; x < kSize; ++x) {
+    if (x < 18 || x > 21) planner->set_obstacle(Cell{x, 20}, true);
+  }
+  const Cell start{19, 5}, goal{19, 35};
+  CHECK(planner->plan(start, goal, SweepBudget{}) == PlanStatus::no_path);
+  // The robot's centre went through the gap along x = 19..20.
+  for (int y = 0; y < kSize; ++y) {
+    planner->set_proven(Cell{19, y});
+    planner->set_proven(Cell{20, y});
+  }
+  CHECK(planner->proven(Cell{19, 20}));
+  REQUIRE(planner->plan(start, goal, SweepBudget{}) == PlanStatus::ok);
+  CHECK(planner->count_cells_without_ascent() == 0);
+  // An obstacle on a proven cell blocks it; the gap's other proven column remains.
+  planner->set_obstacle(Cell{19, 20}, true);
+  REQUIRE(planner->plan(start, goal, SweepBudget{}) == PlanStatus::ok);
+  CHECK(planner->blocked(Cell{19, 20}));
+  CHECK_FALSE(planner->blocked(Cell{20, 20}));
+  CHECK(planner->count_cells_without_ascent() == 0);
+  // On-line: random obstacles appear and vanish around the proven column,
+  // with one or two bounded sweeps per decision.
+  std::mt19937 rng(20261218);
+  SweepBudget budget;
+  for (int cycle = 0; cycle < 200; ++cycle) {
+    budget.sweeps = 1 + cycle % 2;
+    budget.classes_beyond_start = cycle % 5;
+    const Cell c{static_cast<int>(rng() % kSize), static_cast<int>(rng() % kSize)};
+    if (c.x == 20 || (c.x == start.x && c.y == start.y) || (c.x == goal.x && c.y == goal.y)) continue;
+    planner->set_obstacle(c, rng() % 3 != 0);
+    const PlanStatus status = planner->plan(start, goal, budget);
+    INFO("cycle " << cycle);
+    REQUIRE((status == PlanStatus::ok || status == PlanStatus::no_path));
+    if (status == PlanStatus::ok) REQUIRE(planner->count_cells_without_ascent() == 0);
+    REQUIRE_FALSE(planner->ascent_failed());
+  }
+  planner->clear_map();
+  CHECK_FALSE(planner->proven(Cell{19, 20}));
+}
