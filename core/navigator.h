@@ -333,7 +333,8 @@ class Navigator {
     for (int y = static_cast<int>(std::floor(cy - kReach)); y <= static_cast<int>(std::floor(cy + kReach)); ++y) {
       for (int x = static_cast<int>(std::floor(cx - kReach)); x <= static_cast<int>(std::floor(cx + kReach)); ++x) {
         const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
-        if (ddx * ddx + ddy * ddy <= kReach * kReach && !himm_.occupied(x, y)) planner_.set_proven(Cell{x, y});
+        if (ddx * ddx + ddy * ddy > kReach * kReach || !HimmGrid<W, H>::inside(x, y)) continue;
+        if (!himm_.occupied(x, y)) planner_.set_proven(Cell{x, y});
       }
     }
   }

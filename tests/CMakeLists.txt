@@ -83,6 +83,9 @@ safepath_cli_case(demo_json 0 stdout "\"legs\":[{\"reached\":true" demo --json -
 safepath_cli_case(eval_help 0 stdout "usage: safepath eval" eval --help)
 safepath_cli_case(eval_bad_seeds 2 stderr "--seeds needs 1 to 1000" eval --seeds 0)
 safepath_cli_case(eval_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --json)
+# The campaign at a reduced size: the suite's first 4 pairs (office, furnished rooms,
+# corridor, warehouse) under seeds 1 and 2: every round trip, no contact (exit 0).
+safepath_cli_case(eval_reduced_campaign 0 stdout "\"summary\":{\"runs\":8,\"round_trips\":8,\"runs_with_contact\":0" eval --pairs 4 --seeds 2 --json)
 safepath_cli_case(eval_save_worlds_bad_dir 2 stderr "cannot write '/nonexistent-safepath-dir/office.map'" eval --save-worlds /nonexistent-safepath-dir --pairs 1 --seeds 1)
 safepath_cli_case(demo_bad_start 2 stderr "start and goal must be free cells" demo --start 0,0)
 safepath_cli_case(sim_help 0 stdout "usage: safepath sim" sim --help)
