@@ -348,7 +348,7 @@ class Navigator {
     const float res = static_cast<float>(config_.resolution_m);
     const float x0 = static_cast<float>(pose_.x_m) / res, y0 = static_cast<float>(pose_.y_m) / res;
     const float dx = static_cast<float>(to.x) + 0.5f - x0, dy = static_cast<float>(to.y) + 0.5f - y0;
-    const float span = (dx < 0 ? -dx : dx) > (dy < 0 ? -dy : dy) ? (dx < 0 ? -dx : dx) : (dy < 0 ? -dy : dy);
+    const float span = std::fabs(dx) > std::fabs(dy) ? std::fabs(dx) : std::fabs(dy);  // Chebyshev length
     const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
     int steps = static_cast<int>(span * 2.0f) + 1;
     if (steps > kMaxChordSteps) steps = kMaxChordSteps;

@@ -107,23 +107,29 @@ class HimmGrid {
   void mark_trail(double cx, double cy, double radius_cells, OnChange&& on_change) {
     const double inner = radius_cells - 0.7072;  // the cell's half diagonal
     if (!(inner > 0.0)) return;
-    const int r = static_cast<int>(std::ceil(inner));
-    for (int y = static_cast<int>(cy) - r; y <= static_cast<int>(cy) + r; ++y) {
-      for (int x = static_cast<int>(cx) - r; x <= static_cast<int>(cx) + r; ++x) {
-        if (!inside(x, y)) continue;
-        const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
-        if (ddx * ddx + ddy * ddy > inner * inner) continue;
-        set(x, y, 0, on_change);
-        certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kTrailBit);
-      }
-    }
+    for_disc(cx, cy, inner, [&](int x, int y) {
+      set(x, y, 0, on_change);
+      certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kTrailBit);
+    });
   }
   bool trail(int x, int y) const { return (certainty_[index(x, y)] & kTrailBit) != 0; }
 
   // The robot stands here: its cells are free whatever the sonar said.
   template <typename OnChange>
   void clear_disc(double cx, double cy, double radius_cells, OnChange&& on_change) {
-    // Bounded by the grid whatever the radius (a forgetting disc may cover it all).
+    for_disc(cx, cy, radius_cells, [&](int x, int y) { set(x, y, 0, on_change); });
+  }
+
+  std::uint8_t certainty(int x, int y) const { return value(index(x, y)); }
+  bool occupied(int x, int y) const { return value(index(x, y)) >= config_.obstacle_threshold; }
+  static bool inside(int x, int y) { return x >= 0 && y >= 0 && x < W && y < H; }
+
+ private:
+  static std::size_t index(int x, int y) { return static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x); }
+  // Calls visit(x, y) for each grid cell whose centre lies within the disc;
+  // bounded by the grid whatever the radius (a forgetting disc may cover it all).
+  template <typename Visit>
+  static void for_disc(double cx, double cy, double radius_cells, Visit&& visit) {
     const double bounded = radius_cells < static_cast<double>(W + H) ? radius_cells : static_cast<double>(W + H);
     const int r = static_cast<int>(std::ceil(bounded));
     const int y0 = static_cast<int>(cy) - r < 0 ? 0 : static_cast<int>(cy) - r;
@@ -133,18 +139,10 @@ class HimmGrid {
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
         const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
-        if (ddx * ddx + ddy * ddy > bounded * bounded) continue;
-        set(x, y, 0, on_change);
+        if (ddx * ddx + ddy * ddy <= bounded * bounded) visit(x, y);
       }
     }
   }
-
-  std::uint8_t certainty(int x, int y) const { return value(index(x, y)); }
-  bool occupied(int x, int y) const { return value(index(x, y)) >= config_.obstacle_threshold; }
-  static bool inside(int x, int y) { return x >= 0 && y >= 0 && x < W && y < H; }
-
- private:
-  static std::size_t index(int x, int y) { return static_cast<std::size_t>(y) * W + static_cast<std::size_t>(x); }
   // The top bit of a cell's byte marks the robot's trail; the certainty
   // (0..15) is the rest.
   static constexpr std::uint8_t kTrailBit = 0x80;

@@ -187,12 +187,7 @@ class Planner {
     if (was == obstacle) return true;
     f = obstacle ? static_cast<std::uint8_t>(f | cell_flag::kObstacle)
                  : static_cast<std::uint8_t>(f & ~cell_flag::kObstacle);
-    map_dirty_ = true;
-    // Padded coordinates of the changed cells' bounding box.
-    if (c.x + 1 < dirty_x0_) dirty_x0_ = c.x + 1;
-    if (c.x + 1 > dirty_x1_) dirty_x1_ = c.x + 1;
-    if (c.y + 1 < dirty_y0_) dirty_y0_ = c.y + 1;
-    if (c.y + 1 > dirty_y1_) dirty_y1_ = c.y + 1;
+    mark_dirty(c);
     if (obstacle) field_stale_ = true;  // an added obstacle makes the old field a super-solution
     return true;
   }
@@ -206,11 +201,7 @@ class Planner {
     std::uint8_t& f = flags_[Shape::index(c)];
     if (f & cell_flag::kProven) return true;
     f = static_cast<std::uint8_t>(f | cell_flag::kProven);
-    map_dirty_ = true;
-    if (c.x + 1 < dirty_x0_) dirty_x0_ = c.x + 1;
-    if (c.x + 1 > dirty_x1_) dirty_x1_ = c.x + 1;
-    if (c.y + 1 < dirty_y0_) dirty_y0_ = c.y + 1;
-    if (c.y + 1 > dirty_y1_) dirty_y1_ = c.y + 1;
+    mark_dirty(c);
     return true;
   }
   bool proven(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kProven); }
@@ -410,6 +401,16 @@ class Planner {
   void mark_whole_map_dirty() {
     map_dirty_ = true;
     whole_map_dirty_ = true;
+  }
+
+  // The map changed at c: extend the padded coordinates of the changed
+  // cells' bounding box.
+  void mark_dirty(Cell c) {
+    map_dirty_ = true;
+    if (c.x + 1 < dirty_x0_) dirty_x0_ = c.x + 1;
+    if (c.x + 1 > dirty_x1_) dirty_x1_ = c.x + 1;
+    if (c.y + 1 < dirty_y0_) dirty_y0_ = c.y + 1;
+    if (c.y + 1 > dirty_y1_) dirty_y1_ = c.y + 1;
   }
 
   // C-space growth on the padded rectangle [x0, x1] x [y0, y1] whose

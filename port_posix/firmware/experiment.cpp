@@ -34,27 +34,11 @@ bool plan_crosses_obstacle(const PlannerT& planner, const GridMap& world) {
   return false;
 }
 
-// The point of the true world's obstacles nearest to `p` (map frame,
-// metres), searched within 1 m; the world's edge counts as an obstacle.
-Point2 nearest_obstacle_point(const GridMap& world, double res, Point2 p) {
-  const int reach = static_cast<int>(std::ceil(1.0 / res));
-  const int cx0 = static_cast<int>(std::floor(p.x / res));
-  const int cy0 = static_cast<int>(std::floor(p.y / res));
-  Point2 best = p;
-  double best_d = 1e9;
-  for (int cy = cy0 - reach; cy <= cy0 + reach; ++cy) {
-    for (int cx = cx0 - reach; cx <= cx0 + reach; ++cx) {
-      const bool wall = cx < 0 || cy < 0 || cx >= world.width || cy >= world.height || world.is_blocked(cx, cy);
-      if (!wall) continue;
-      const Point2 q{std::clamp(p.x, cx * res, (cx + 1) * res), std::clamp(p.y, cy * res, (cy + 1) * res)};
-      const double d = std::hypot(q.x - p.x, q.y - p.y);
-      if (d < best_d) {
-        best_d = d;
-        best = q;
-      }
-    }
-  }
-  return best;
+// How the learned map holds a cell.
+template <int W, int H>
+LearnedClass learned_class(const HimmGrid<W, H>& himm, int x, int y) {
+  if (himm.occupied(x, y)) return LearnedClass::obstacle;
+  return himm.certainty(x, y) > 0 ? LearnedClass::uncertain : LearnedClass::free;
 }
 
 template <int W, int H>
@@ -150,7 +134,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       ContactReport c;
       c.time_s = static_cast<double>(sim_us) * 1e-6;
       c.at = map_point(sim.pose());
-      c.touched = nearest_obstacle_point(world, res, c.at);
+      const NearestObstacle nearest = sim.nearest_obstacle();
+      c.touched = map_point(TruePose{nearest.x_m, nearest.y_m, 0.0});
       const double heading_map = -sim.pose().theta_rad;  // y down: clockwise as drawn
       c.heading_deg = heading_map * 180.0 / kPiValue;
       c.speed_mm_s = speed_before_mm_s;
@@ -160,10 +145,9 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       const int ty = std::min(static_cast<int>(c.touched.y / res), world.height - 1);
       const auto& himm = firmware->navigator().himm();
       if (tx >= 0 && ty >= 0 && tx < W && ty < H) {
-        c.learned = himm.occupied(tx, ty) ? LearnedClass::obstacle
-                                          : (himm.certainty(tx, ty) > 0 ? LearnedClass::uncertain : LearnedClass::free);
+        c.learned = learned_class(himm, tx, ty);
+        c.was_obstacle = ever_obstacle[static_cast<std::size_t>(ty) * world.width + tx] != 0;
       }
-      c.was_obstacle = ever_obstacle[static_cast<std::size_t>(ty) * world.width + tx] != 0;
       c.plan_crossed = plan_crosses_obstacle(firmware->navigator().planner(), world);
       report.contacts.push_back(c);
     }
@@ -280,13 +264,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   const auto& himm = firmware->navigator().himm();
   for (int y = 0; y < world.height && y < H; ++y) {
     for (int x = 0; x < world.width && x < W; ++x) {
-      LearnedClass c = LearnedClass::free;
-      if (himm.occupied(x, y)) {
-        c = LearnedClass::obstacle;
-      } else if (himm.certainty(x, y) > 0) {
-        c = LearnedClass::uncertain;
-      }
-      report.learned[static_cast<std::size_t>(y) * world.width + x] = static_cast<std::uint8_t>(c);
+      report.learned[static_cast<std::size_t>(y) * world.width + x] = static_cast<std::uint8_t>(learned_class(himm, x, y));
     }
   }
   return report;

@@ -344,25 +344,27 @@ bool RobotSim::collides(double x_m, double y_m) const {
   return false;
 }
 
-double RobotSim::clearance_m() const {
+NearestObstacle RobotSim::nearest_obstacle() const {
   const double res = config_.resolution_m;
   const double top = world_.height * res;
-  const double r = config_.robot->robot_radius_mm * 1e-3;
   const int reach = static_cast<int>(std::ceil(2.0 / res));
   const int cx0 = static_cast<int>(std::floor(pose_.x_m / res));
   const int cy0 = static_cast<int>(std::floor((top - pose_.y_m) / res));
-  double best = 2.0;
+  NearestObstacle best{2.0, pose_.x_m, pose_.y_m};
   for (int cy = cy0 - reach; cy <= cy0 + reach; ++cy) {
     for (int cx = cx0 - reach; cx <= cx0 + reach; ++cx) {
       const bool wall = cx < 0 || cy < 0 || cx >= world_.width || cy >= world_.height || world_.is_blocked(cx, cy);
       if (!wall) continue;
       const double qx = std::clamp(pose_.x_m, cx * res, (cx + 1) * res);
       const double qy = std::clamp(top - pose_.y_m, cy * res, (cy + 1) * res);
-      best = std::min(best, std::hypot(qx - pose_.x_m, qy - (top - pose_.y_m)));
+      const double d = std::hypot(qx - pose_.x_m, qy - (top - pose_.y_m));
+      if (d < best.distance_m) best = NearestObstacle{d, qx, top - qy};
     }
   }
-  return best - r;
+  return best;
 }
+
+double RobotSim::clearance_m() const { return nearest_obstacle().distance_m - config_.robot->robot_radius_mm * 1e-3; }
 
 // One ray of a sonar beam. Smooth walls reflect sound specularly: a ray
 // that meets a wall face more than kSpecularLimitRad from its normal sends

@@ -59,6 +59,12 @@ struct TruePose {
   double theta_rad = 0.0;
 };
 
+struct NearestObstacle {
+  double distance_m = 0.0;  // 2.0 when nothing is within 2 m
+  double x_m = 0.0;
+  double y_m = 0.0;
+};
+
 class RobotSim {
  public:
   enum class Link : unsigned char { waiting, open };
@@ -95,6 +101,9 @@ class RobotSim {
   bool motors_enabled() const { return motors_enabled_; }
   // Clearance of the robot's disc to the nearest obstacle cell edge (m).
   double clearance_m() const;
+  // The true world's obstacle point nearest the robot's centre (searched
+  // within 2 m; the world's edge counts): distance and point, simulator frame.
+  NearestObstacle nearest_obstacle() const;
   const std::vector<std::uint8_t>& commands_seen() const { return commands_seen_; }
 
  private:
