@@ -199,6 +199,15 @@ class Navigator {
     const RayDirection forward = RayDirection::of(pose_.heading_rad);
     const double fx = forward.dx, fy = forward.dy;  // forward
     const double lx = fy, ly = -fx;                 // left (y-down frame)
+    // Driving consumes the free distance each disc last reported: until
+    // its next reading (a reading lost on the link, a disc late in the
+    // firing order) the space it vouched for shrinks by the distance driven.
+    const double driven_mm = std::hypot(pose_.x_m - last_pose_x_m_, pose_.y_m - last_pose_y_m_) * 1e3;
+    last_pose_x_m_ = pose_.x_m;
+    last_pose_y_m_ = pose_.y_m;
+    if (driven_mm < 1000.0) {  // a longer step is a new origin or odometry reset, not driving
+      for (double& r : last_range_mm_) r = r > driven_mm ? r - driven_mm : 0.0;
+    }
     const std::size_t n = in.reading_count < kMaxReadingsPerTick ? in.reading_count : kMaxReadingsPerTick;
     for (std::size_t k = 0; k < n; ++k) {
       const SonarReading& r = in.readings[k];
@@ -227,10 +236,18 @@ class Navigator {
       // along its flanks too (the echo may have come from a flank, so they
       // get no increment). This wipes the phantom cells that wide-beam
       // echoes leave on the axis of sonars that see a wall obliquely.
-      const double flank_length = range_cells < limit_cells ? range_cells - 1.0 : limit_cells;
+      // Without an echo the flanks are weak evidence: a wall met at a
+      // shallow angle inside the beam reflects the sound away and answers
+      // with nothing, so they lower only cells that are not obstacles (a
+      // wall once seen is not eroded by the beam edges that graze it).
+      const bool echo = range_cells < limit_cells;
+      const double flank_length = echo ? range_cells - 1.0 : limit_cells;
+      const Evidence flank_evidence = echo ? Evidence::direct : Evidence::weak;
       for (int part = 0; part < 2; ++part) {
-        himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], -flank_sin_[part]), flank_length, on_change);
-        himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], flank_sin_[part]), flank_length, on_change);
+        himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], -flank_sin_[part]), flank_length, on_change,
+                        flank_evidence);
+        himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], flank_sin_[part]), flank_length, on_change,
+                        flank_evidence);
       }
     }
     himm_.clear_disc(pose_.x_m / res, pose_.y_m / res, config_.robot_radius_mm * 1e-3 / res, on_change);
@@ -398,6 +415,8 @@ class Navigator {
   double trail_x_cells_ = -1e9;  // where the trail was last marked (cells)
   double trail_y_cells_ = -1e9;
   double last_range_mm_[kMaxDiscs] = {};
+  double last_pose_x_m_ = 0.0;  // where the free distances were last consumed
+  double last_pose_y_m_ = 0.0;
   double mount_cos_[kMaxDiscs] = {};
   double mount_sin_[kMaxDiscs] = {};
   std::int16_t cached_heading_deg_[kMaxDiscs] = {};

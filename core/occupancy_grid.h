@@ -3,7 +3,10 @@
 // acoustic axis at the measured range, with the growth-rate operator (the
 // cell becomes its own value plus half of each of its 8 neighbours,
 // clipped), and takes 1 from every cell on the axis before it. Readings at
-// or beyond the range limit clear the axis but mark nothing.
+// or beyond the range limit mark nothing. What a cleared ray may lower
+// depends on its evidence (Evidence below): direct evidence lowers any
+// cell, weak evidence only cells that are not obstacles. The navigator
+// says which rays are which (core/navigator.h, map_readings).
 // Why these rules: README, "The sonar map (HIMM)".
 #pragma once
 
@@ -22,6 +25,13 @@ struct HimmConfig {
   std::uint8_t decrement = 1;
   std::uint8_t max_certainty = 15;
 };
+
+// How much a cleared ray proves. Direct evidence (the axis, a flank before
+// an echo) lowers every cell it crosses. Weak evidence (a flank of a
+// reading without an echo: a wall met at a shallow angle reflects the sound
+// away and answers with nothing) lowers only cells that are not (yet)
+// obstacles; it fades a stray echo's trace but never erodes a wall.
+enum class Evidence : unsigned char { direct, weak };
 
 // A unit ray direction in the grid frame. Built once per reading (one
 // cos/sin pair), so the ray walk itself needs no trigonometry.
@@ -71,15 +81,17 @@ class HimmGrid {
   // Lowers every cell along a ray up to `length_cells` (no increment);
   // false when the ray left the grid.
   template <typename OnChange>
-  bool clear_ray(double sx, double sy, double axis_rad, double length_cells, OnChange&& on_change) {
-    return clear_ray(sx, sy, RayDirection::of(axis_rad), length_cells, on_change);
+  bool clear_ray(double sx, double sy, double axis_rad, double length_cells, OnChange&& on_change,
+                 Evidence evidence = Evidence::direct) {
+    return clear_ray(sx, sy, RayDirection::of(axis_rad), length_cells, on_change, evidence);
   }
   // The walk samples the ray every half cell in 32.32 fixed point: integer
   // adds and shifts per step (a Cortex-M4F has no double-precision unit, so
   // a double per step would cost a library call), and the same cells on
   // every target.
   template <typename OnChange>
-  bool clear_ray(double sx, double sy, RayDirection axis, double length_cells, OnChange&& on_change) {
+  bool clear_ray(double sx, double sy, RayDirection axis, double length_cells, OnChange&& on_change,
+                 Evidence evidence = Evidence::direct) {
     if (!(length_cells > 0.0)) return true;
     const double max_length = static_cast<double>(kMaxTouched);
     const double bounded_length = length_cells < max_length ? length_cells : max_length;
@@ -94,7 +106,7 @@ class HimmGrid {
       last_x = x;
       last_y = y;
       if (!inside(x, y)) return false;
-      lower(x, y, on_change);
+      if (evidence == Evidence::direct || !occupied(x, y)) lower(x, y, on_change);
     }
     return true;
   }

@@ -1,6 +1,7 @@
 // The speed law does not trust one reading: a disc's free distance shrinks
 // at once but grows by at most free_growth_mm per reading, so a single
-// no-echo reading cannot release full speed.
+// no-echo reading cannot release full speed; and driving consumes it until
+// the next reading.
 #include <catch2/catch.hpp>
 
 #include "core/navigator.h"
@@ -9,21 +10,28 @@ using namespace safepath;
 
 namespace {
 Navigator<100, 100> g_speed_navigator;
-}
 
-TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most the bound", "[core][navigator][speed]") {
-  NavigatorConfig config;
-  REQUIRE(g_speed_navigator.configure(config) == ParamCheck::ok);
-  g_speed_navigator.set_origin(GridPose{1.55, 5.05, 0.0});
-  g_speed_navigator.set_goal(Cell{90, 50});  // straight ahead in free space
+// The navigator configured with defaults, its robot at (1.55, 5.05) facing
+// a goal straight ahead in free space; one front disc reading `reading`.
+NavigatorInput start_with_one_disc(const SonarReading& reading) {
   static const SonarMount mounts[1] = {{166, 27, 10}};
-  SonarReading reading{0, 600, 0, true};
+  REQUIRE(g_speed_navigator.configure(NavigatorConfig{}) == ParamCheck::ok);
+  g_speed_navigator.set_origin(GridPose{1.55, 5.05, 0.0});
+  g_speed_navigator.set_goal(Cell{90, 50});
   NavigatorInput in;
   in.link_up = true;
   in.readings = &reading;
   in.reading_count = 1;
   in.mounts = mounts;
   in.mount_count = 1;
+  return in;
+}
+}  // namespace
+
+TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most the bound", "[core][navigator][speed]") {
+  const NavigatorConfig config;
+  SonarReading reading{0, 600, 0, true};
+  NavigatorInput in = start_with_one_disc(reading);
   // An obstacle 600 mm ahead, seen for a while.
   NavigatorOutput out;
   for (int tick = 0; tick < 5; ++tick) {
@@ -47,4 +55,35 @@ TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most 
   out = g_speed_navigator.tick(in);
   CHECK(g_speed_navigator.free_ahead_mm() == Approx(300.0));
   CHECK(out.translation_mm_s <= 25);
+}
+
+// A reading lost on the link (or a disc late in the firing order) must not
+// keep vouching for space the robot has since driven into: until its next
+// reading, a disc's free distance shrinks by the distance driven.
+TEST_CASE("Speed law: driving consumes a disc's free distance until its next reading", "[core][navigator][speed]") {
+  const NavigatorConfig config;
+  SonarReading reading{0, 900, 0, true};
+  NavigatorInput in = start_with_one_disc(reading);
+  for (int tick = 0; tick < 3; ++tick) {
+    in.now_us = 100000u * static_cast<unsigned>(tick);
+    g_speed_navigator.tick(in);
+  }
+  REQUIRE(g_speed_navigator.free_ahead_mm() == Approx(900.0));
+  // No readings arrive; odometry says the robot drove 120 mm, then 80 mm more.
+  in.reading_count = 0;
+  in.drive.odometry.x_mm = 120;
+  in.now_us += 100000;
+  g_speed_navigator.tick(in);
+  CHECK(g_speed_navigator.free_ahead_mm() == Approx(780.0));
+  in.drive.odometry.x_mm = 200;
+  in.now_us += 100000;
+  const NavigatorOutput out = g_speed_navigator.tick(in);
+  CHECK(g_speed_navigator.free_ahead_mm() == Approx(700.0));
+  CHECK(out.translation_mm_s <= config.follower.free_distance_gain_per_s * (700.0 - config.follower.stop_margin_mm) + 1.0);
+  // The next reading sets it again.
+  in.reading_count = 1;
+  reading.range_mm = 650;
+  in.now_us += 100000;
+  g_speed_navigator.tick(in);
+  CHECK(g_speed_navigator.free_ahead_mm() == Approx(650.0));
 }

@@ -6,6 +6,7 @@
 
 #include "core/occupancy_grid.h"
 
+using safepath::Evidence;
 using safepath::HimmGrid;
 
 namespace {
@@ -115,4 +116,79 @@ TEST_CASE("HIMM: only cells wholly inside the robot's disc join the trail", "[co
   CHECK(g.trail(9, 9));
   CHECK(g.trail(10, 10));
   CHECK_FALSE(g.trail(12, 10));  // its far corner is 3 cells out
+}
+
+// Evidence: a flank of a reading without an echo is weak evidence. A wall
+// seen a few times survives any number of them (they still fade the faint
+// trace of a stray echo); readings along the axis through it clear it.
+TEST_CASE("HIMM: a wall seen k times survives no-echo flank readings", "[core][himm][evidence]") {
+  for (int k = 3; k <= 6; ++k) {
+    HimmGrid<30, 10> g;
+    for (int i = 0; i < k; ++i) g.update(0.5, 5.5, 0.0, 9.5, 15.0, ignore);  // echoes from cell 10
+    REQUIRE(g.occupied(10, 5));
+    const int seen = g.certainty(10, 5);
+    g.update(0.5, 5.5, 0.0, 1.0, 15.0, ignore);  // a stray echo at cell 2: a faint trace there
+    REQUIRE(g.certainty(2, 5) > 0);
+    REQUIRE_FALSE(g.occupied(2, 5));
+    for (int i = 0; i < 50; ++i) g.clear_ray(0.5, 5.5, 0.0, 15.0, ignore, Evidence::weak);  // flanks through the wall
+    CHECK(g.occupied(10, 5));
+    CHECK(g.certainty(10, 5) == seen);
+    CHECK(g.certainty(2, 5) == 0);  // the trace faded
+    g.clear_ray(0.5, 5.5, 0.0, 15.0, ignore, Evidence::direct);
+    CHECK(g.certainty(10, 5) == seen - 1);  // direct evidence lowers it
+  }
+}
+
+TEST_CASE("HIMM: a phantom fades under axis readings through it", "[core][himm][evidence]") {
+  for (const double range : {14.5, 15.0}) {  // an echo from beyond it, and none at all
+    HimmGrid<30, 10> g;
+    for (int i = 0; i < 3; ++i) g.update(0.5, 5.5, 0.0, 9.5, 15.0, ignore);
+    REQUIRE(g.occupied(10, 5));
+    int flips = 0;
+    auto count = [&flips](int, int) { ++flips; };
+    int readings = 0;
+    while (g.occupied(10, 5) && readings < 30) {
+      g.update(0.5, 5.5, 0.0, range, 15.0, count);
+      ++readings;
+    }
+    CHECK_FALSE(g.occupied(10, 5));
+    CHECK(flips >= 1);  // cell 10 went free (and was reported)
+    CHECK(readings <= 15);
+  }
+}
+
+// On random worlds and random reading sequences, weak evidence never turns
+// an obstacle cell free, while it does lower free cells.
+TEST_CASE("HIMM: weak evidence never clears an obstacle", "[core][himm][evidence][property]") {
+  static HimmGrid<40, 40> g;
+  std::mt19937 rng(1812);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int world = 0; world < 20; ++world) {
+    g.clear();
+    int weak_rays = 0, weak_clears = 0, lowered = 0;
+    for (int k = 0; k < 3000; ++k) {
+      const double sx = 1.0 + unit(rng) * 38.0, sy = 1.0 + unit(rng) * 38.0;
+      const double angle = unit(rng) * 6.283185307179586;
+      const double range = unit(rng) * 20.0;
+      if (unit(rng) < 0.5) {
+        g.update(sx, sy, angle, range, 15.0, ignore);
+        continue;
+      }
+      ++weak_rays;
+      int before = 0, after = 0;
+      for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) before += g.certainty(x, y);
+      g.clear_ray(sx, sy, angle, range, [&](int x, int y) { weak_clears += g.occupied(x, y) ? 0 : 1; }, Evidence::weak);
+      for (int y = 0; y < 40; ++y)
+        for (int x = 0; x < 40; ++x) after += g.certainty(x, y);
+      lowered += after < before ? 1 : 0;
+    }
+    int occupied = 0;
+    for (int y = 0; y < 40; ++y)
+      for (int x = 0; x < 40; ++x) occupied += g.occupied(x, y) ? 1 : 0;
+    CHECK(occupied > 0);
+    CHECK(weak_rays > 0);
+    CHECK(lowered > 0);
+    CHECK(weak_clears == 0);
+  }
 }

@@ -130,7 +130,10 @@ TEST_CASE("Link fault matrix on the office run: goal reached or a clear stop, no
     INFO(spec);
     ExperimentOptions options;
     options.legs = 1;
-    options.leg_time_limit_s = 240.0;
+    // The way there explores an unknown office; with its walls kept in the
+    // map (no erosion by grazing beams) it may take a detour: the harshest
+    // spec took 70-430 s over seeds 1-10. The limit bounds a stuck run.
+    options.leg_time_limit_s = 600.0;
     REQUIRE(parse_link_faults(spec, options.link_faults).empty());
     const ExperimentReport r = run_experiment(office.map, {5, 5}, {88, 78}, options);
     INFO("status " << r.status << ", bad packets " << r.bad_packets << ", link losses " << r.link_losses);
