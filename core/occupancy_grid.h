@@ -17,9 +17,10 @@
 namespace safepath {
 
 struct HimmConfig {
-  // No stored source fixes a threshold; 5 needs two hits on a lone cell, or
-  // one hit next to an occupied cluster, so single spurious echoes do not
-  // block the planner.
+  // HIMM fixes no threshold. 8 needs three hits on a lone cell (3, 6, 9),
+  // or two next to an occupied neighbour, or one beside a cluster whose
+  // certainties sum to 10 or more, so single spurious echoes do not block
+  // the planner while a wall seen twice does.
   std::uint8_t obstacle_threshold = 8;
   std::uint8_t increment = 3;
   std::uint8_t decrement = 1;

@@ -65,9 +65,11 @@ struct SweepReport {
 //   fast:    float-mantissa potential swept four lanes at a time (SIMD on
 //            hosts), exact squared distances: 15 bytes per cell.
 //   compact: fixed-point potential (hnn_field_fixed.h, integer arithmetic
-//            only, for MCUs without an FPU) and squared distances
-//            saturated at 255 (clearances read at most 15.97 cells, which
-//            bounds Dsafe and the robot radius): 10 bytes per cell.
+//            only, for MCUs without an FPU) and squared distances in a
+//            byte, saturated at the largest square the C-space and the
+//            safety weights need (needed_saturation: 25 with the default
+//            parameters; at most 255, so clearances read at most 15.97
+//            cells, which bounds Dsafe and the robot radius): 10 bytes per cell.
 //   compact_fpu: as compact, with the paged single-float potential
 //            (hnn_field_paged.h) for MCUs with a single-precision FPU
 //            (Cortex-M4F, M7): 10 bytes per cell, a third of the sweep's
