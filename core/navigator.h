@@ -326,7 +326,7 @@ class Navigator {
       return;
     }
     // The guard may only lower the speed (it never turns).
-    const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_);
+    const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
     out.rotation_deg_s = cmd.rotation_deg_s;
   }

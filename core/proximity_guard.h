@@ -13,7 +13,9 @@
 // them along the arc it is commanded to drive. Turning in place sweeps no
 // new space for a round robot, so rotation is never limited, and a motion
 // that increases the clearance to a point it already overlaps is allowed
-// (the way out).
+// (the way out). Given the learned map, the arc is also kept out of its
+// obstacle cells beside and behind the robot (MapSides), which hold what
+// the echo memory has forgotten.
 //
 // Fixed capacity, no heap; the oldest echo is overwritten when full. The
 // frame is the navigator's: metres, x along columns, y down, heading from
@@ -37,6 +39,13 @@ struct ProximityGuardConfig {
   double deceleration_mm_s2 = 300.0;    // P2OS default TRANSDECEL
   double horizon_m = 0.5;               // along the arc: twice the latency travel and braking distance at 250 mm/s
   double step_m = 0.025;                // arc sampling step
+  double map_margin_mm = 0.0;           // added to the robot radius against the map's obstacle cells
+};
+
+// No map: the guard checks remembered echoes only.
+struct NoGuardMap {
+  static bool inside(int, int) { return false; }
+  bool occupied(int, int) const { return false; }
 };
 
 template <std::size_t N>
@@ -44,11 +53,14 @@ class ProximityGuard {
  public:
   static constexpr std::size_t kCapacity = N;
   static constexpr int kMaxSteps = 64;  // bounds the arc walk whatever the configuration
+  static constexpr int kMaxMapSpan = 24;  // cells per side of a map scan, whatever the cell size
+  static constexpr float kMapSlack = 0.9999f;  // float rounding on a straight slide is no approach
   static constexpr float kSameEchoM2 = 0.03f * 0.03f;  // axis points this close are one echo
 
   void configure(const ProximityGuardConfig& c, double robot_radius_mm) {
     config_ = c;
     guard_radius_m_ = (robot_radius_mm + c.guard_margin_mm) * 1e-3;
+    map_radius_m_ = (robot_radius_mm + c.map_margin_mm) * 1e-3;
     core_cos_ = std::cos(c.beam_core_rad);
     core_sin_ = std::sin(c.beam_core_rad);
     clear();
@@ -95,12 +107,21 @@ class ProximityGuard {
   // arc of the given speed and rotation, can still stop before its disc
   // comes within the guard radius of a remembered echo. rotation_deg_s is
   // counter-clockwise as the robot sees it (P2OS RVEL).
-  double speed_limit_mm_s(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us) const {
+  //
+  // With a map (any type with inside(x, y) and occupied(x, y), x along
+  // columns, square cells of side cell_m), the disc is also kept out of
+  // its obstacle cells beside and behind the robot (within map_margin_mm,
+  // MapSides): the map holds what the last few seconds of echoes no longer
+  // show, such as a desk corner passed a while ago that the robot's side
+  // swings into as it turns.
+  template <typename Map = NoGuardMap>
+  double speed_limit_mm_s(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us,
+                          const Map* map = nullptr, double cell_m = 0.1) const {
     if (speed_mm_s <= 0.0) return 0.0;
-    double limit = limit_along(pose, speed_mm_s, rotation_deg_s, now_us);
+    double limit = limit_along(pose, speed_mm_s, rotation_deg_s, now_us, map, cell_m);
     // At the lower speed the same rotation bends the arc more: check that arc too.
     if (limit < speed_mm_s && limit > 1.0) {
-      const double tighter = limit_along(pose, limit, rotation_deg_s, now_us);
+      const double tighter = limit_along(pose, limit, rotation_deg_s, now_us, map, cell_m);
       if (tighter < limit) limit = tighter;
     }
     return limit;
@@ -109,8 +130,9 @@ class ProximityGuard {
   // Free travel (m) along the commanded arc before the disc comes within
   // the guard radius of an echo; the horizon when nothing is in the way.
   // Only the first `needed_m` of the arc are walked (the horizon at most).
+  template <typename Map = NoGuardMap>
   double free_travel_m(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us,
-                       double needed_m = 1e9) const {
+                       double needed_m = 1e9, const Map* map = nullptr, double cell_m = 0.1) const {
     const float reach = static_cast<float>((needed_m < config_.horizon_m ? needed_m : config_.horizon_m) + config_.step_m +
                                            guard_radius_m_);
     const float rx = static_cast<float>(pose.x_m), ry = static_cast<float>(pose.y_m);
@@ -132,7 +154,18 @@ class ProximityGuard {
         ++near;
       }
     }
-    if (near == 0) return config_.horizon_m;
+    // The map's cells matter only if one lies within reach (one scan).
+    // Against the map the rule is on the nearest obstacle cell: inside the
+    // radius the disc may keep its distance (slide along a wall) or gain,
+    // never lose it.
+    const float map_r = static_cast<float>(map_radius_m_);
+    const float map_r2 = map_r * map_r;
+    const float heading_x = static_cast<float>(std::cos(pose.heading_rad)), heading_y = static_cast<float>(std::sin(pose.heading_rad));
+    const MapSides<Map> sides{map, static_cast<float>(cell_m > 1e-3 ? cell_m : 1e-3), rx, ry, heading_x, heading_y};
+    const float map_reach = reach - static_cast<float>(guard_radius_m_) + map_r;
+    const bool map_near = map != nullptr && sides.nearest_d2(rx, ry, map_reach) < map_reach * map_reach;
+    const float map_start_d2 = map_near ? sides.nearest_d2(rx, ry, map_r) : map_r2;
+    if (near == 0 && !map_near) return config_.horizon_m;
     // Walk the arc in float (single-precision FPU on the M4F): the heading
     // turns by kappa * step per step (y down: a counter-clockwise rotation
     // lowers the heading).
@@ -143,7 +176,7 @@ class ProximityGuard {
     if (steps > kMaxSteps) steps = kMaxSteps;
     const float turn_cos = static_cast<float>(std::cos(kappa * step)), turn_sin = static_cast<float>(std::sin(kappa * step));
     const float half_step = static_cast<float>(step * 0.5);
-    float hx = static_cast<float>(std::cos(pose.heading_rad)), hy = static_cast<float>(std::sin(pose.heading_rad));
+    float hx = heading_x, hy = heading_y;
     float x = static_cast<float>(pose.x_m), y = static_cast<float>(pose.y_m);
     const float r2 = static_cast<float>(guard_radius_m_ * guard_radius_m_);
     for (int s = 1; s <= steps; ++s) {
@@ -160,6 +193,10 @@ class ProximityGuard {
         // this motion would push further into it.
         if (d2 < r2 && d2 < start_d2[i]) return (s - 1) * step;
       }
+      if (map_near) {
+        const float d2 = sides.nearest_d2(x, y, map_r);
+        if (d2 < map_r2 && d2 < map_start_d2 * kMapSlack) return (s - 1) * step;
+      }
     }
     return config_.horizon_m;
   }
@@ -171,12 +208,60 @@ class ProximityGuard {
     std::uint64_t time_us;
   };
 
-  double limit_along(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us) const {
+  // Squared distance from a point to the square cell (x, y) of side `cell`.
+  static float square_d2(float px, float py, int x, int y, float cell) {
+    const float half = 0.5f * cell;
+    float ex = std::fabs(px - (static_cast<float>(x) + 0.5f) * cell) - half;
+    float ey = std::fabs(py - (static_cast<float>(y) + 0.5f) * cell) - half;
+    ex = ex > 0.0f ? ex : 0.0f;
+    ey = ey > 0.0f ? ey : 0.0f;
+    return ex * ex + ey * ey;
+  }
+
+  // A map's obstacle cells beside and behind the robot as it stands at the
+  // start of the arc (more than 45 degrees off its heading). Ahead, the
+  // front discs and the echoes see, and the path keeps to free C-space,
+  // whose 3-cell bound at 0.1 m lets the disc touch an obstacle cell: a
+  // check ahead would stop the robot on every path along that bound.
+  template <typename Map>
+  struct MapSides {
+    const Map* map;  // null: no map
+    float cell;
+    float from_x, from_y, heading_x, heading_y;
+
+    bool beside(int x, int y) const {
+      const float vx = (static_cast<float>(x) + 0.5f) * cell - from_x, vy = (static_cast<float>(y) + 0.5f) * cell - from_y;
+      const float along = vx * heading_x + vy * heading_y;
+      return along < 0.0f || along * along < 0.5f * (vx * vx + vy * vy);
+    }
+    // The squared distance from (px, py) to the nearest such cell whose
+    // square lies within r; r * r when none does. Bounded by kMaxMapSpan.
+    float nearest_d2(float px, float py, float r) const {
+      const int x0 = static_cast<int>(std::floor((px - r) / cell)), y0 = static_cast<int>(std::floor((py - r) / cell));
+      int x1 = static_cast<int>(std::floor((px + r) / cell)), y1 = static_cast<int>(std::floor((py + r) / cell));
+      if (x1 - x0 > kMaxMapSpan) x1 = x0 + kMaxMapSpan;
+      if (y1 - y0 > kMaxMapSpan) y1 = y0 + kMaxMapSpan;
+      float nearest = r * r;
+      if (map == nullptr) return nearest;
+      for (int y = y0; y <= y1; ++y) {
+        for (int x = x0; x <= x1; ++x) {
+          if (!map->inside(x, y) || !map->occupied(x, y) || !beside(x, y)) continue;
+          const float d2 = square_d2(px, py, x, y, cell);
+          if (d2 < nearest) nearest = d2;
+        }
+      }
+      return nearest;
+    }
+  };
+
+  template <typename Map>
+  double limit_along(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us, const Map* map,
+                     double cell_m) const {
     // v * latency + v^2 / (2 a) <= free travel: the largest such v. The
     // arc beyond what this speed needs cannot lower it, so it is not walked.
     const double a = config_.deceleration_mm_s2, t = config_.latency_s;
     const double needed_mm = speed_mm_s * t + speed_mm_s * speed_mm_s / (2.0 * a);
-    const double free_mm = free_travel_m(pose, speed_mm_s, rotation_deg_s, now_us, needed_mm * 1e-3) * 1000.0;
+    const double free_mm = free_travel_m(pose, speed_mm_s, rotation_deg_s, now_us, needed_mm * 1e-3, map, cell_m) * 1000.0;
     if (free_mm >= needed_mm) return speed_mm_s;
     const double v = a * (std::sqrt(t * t + 2.0 * free_mm / a) - t);
     return v < speed_mm_s ? v : speed_mm_s;
@@ -184,6 +269,7 @@ class ProximityGuard {
 
   ProximityGuardConfig config_{};
   double guard_radius_m_ = 0.27;
+  double map_radius_m_ = 0.25;
   double core_cos_ = 1.0;
   double core_sin_ = 0.0;
   Echo echoes_[N] = {};

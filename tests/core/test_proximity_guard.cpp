@@ -147,3 +147,37 @@ TEST_CASE("Proximity guard: obeying the limit keeps the disc out of the guard ra
   }
   CHECK(stopped_runs > 0);  // some trials did drive at the point
 }
+
+namespace {
+// A 40 x 40 map of 0.1 m cells with a few obstacle cells.
+struct TestMap {
+  bool cells[40][40] = {};
+  static bool inside(int x, int y) { return x >= 0 && y >= 0 && x < 40 && y < 40; }
+  bool occupied(int x, int y) const { return cells[y][x]; }
+};
+}  // namespace
+
+// The map's obstacle cells beside the robot: a turn that swings the disc
+// into one is slowed, sliding past it is not, and a cell ahead is left to
+// the echoes and the path (3-cell C-space lets the disc touch one).
+TEST_CASE("Proximity guard: map cells beside the robot limit arcs that swing into them", "[core][guard][map]") {
+  const auto g = guard_with();
+  static TestMap map;
+  map = TestMap{};
+  // The robot at (1.05, 1.05) facing +x; a wall row at y = 0.7..0.8 (cells
+  // y = 7) to its left, from x = 0.5 to 1.6: its disc edge 0.0 m from it.
+  for (int x = 5; x <= 15; ++x) map.cells[7][x] = true;
+  const GridPose pose{1.05, 1.05, 0.0};
+  const double horizon_m = ProximityGuardConfig{}.horizon_m;
+  CHECK(g.free_travel_m(pose, 200.0, 0.0, 0, 1e9, &map, 0.1) == Approx(horizon_m));     // slide along it
+  CHECK(g.free_travel_m(pose, 200.0, 30.0, 0, 1e9, &map, 0.1) < 0.05);                  // turn left into it
+  CHECK(g.free_travel_m(pose, 200.0, -30.0, 0, 1e9, &map, 0.1) == Approx(horizon_m));   // turn right, away
+  CHECK(g.speed_limit_mm_s(pose, 250.0, 30.0, 0, &map, 0.1) < 50.0);
+  CHECK(g.speed_limit_mm_s(pose, 250.0, 0.0, 0, &map, 0.1) == Approx(250.0));
+  // Without the map the echo memory alone sees nothing.
+  CHECK(g.speed_limit_mm_s(pose, 250.0, 30.0, 0) == Approx(250.0));
+  // A cell straight ahead, 0.1 m from the disc: not the map check's business.
+  map = TestMap{};
+  map.cells[10][14] = true;
+  CHECK(g.speed_limit_mm_s(pose, 250.0, 0.0, 0, &map, 0.1) == Approx(250.0));
+}
