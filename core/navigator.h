@@ -46,6 +46,10 @@ struct NavigatorConfig {
   // the surroundings (sonar artefacts fade as rays pass through them) before
   // giving up.
   std::uint32_t no_path_patience_ticks = 60;
+  // Ticks the guard may hold the robot still on a usable path before that
+  // counts as no path (longer than the guard's 4 s echo memory, so one
+  // spurious echo only pauses the robot).
+  std::uint32_t held_patience_ticks = 60;
   std::int16_t search_turn_deg_s = 30;
   // Half-way through that search, forget what was mapped within this radius
   // (sonar artefacts can box the robot in); turning in place re-maps it
@@ -137,6 +141,7 @@ class Navigator {
     goal_ = goal;
     state_ = NavigatorState::navigating;
     failed_ticks_ = 0;
+    held_ticks_ = 0;
     forget_level_ = 0;
     forgot_whole_map_ = false;
   }
@@ -289,7 +294,12 @@ class Navigator {
     // A path longer than the buffer still starts with the buffer's cells,
     // each a steepest-ascent step towards the goal.
     const bool usable = status == PlanStatus::ok || (status == PlanStatus::path_too_long && !planner_.path().empty());
-    if (!usable) {
+    // Held: the guard has kept the robot from driving the path for
+    // held_patience_ticks (what it guards against is not in the plan, such
+    // as an echo the map has not confirmed): search as if there were no
+    // path, for one full patience, so a robot that cannot move ends in a
+    // clear state (no_path) instead of standing forever.
+    if (!usable || held_ticks_ >= config_.held_patience_ticks) {
       ++failed_ticks_;
       if (failed_ticks_ == config_.no_path_patience_ticks / 2) {
         const auto on_change = [this](int x, int y) { planner_.set_obstacle(Cell{x, y}, himm_.occupied(x, y)); };
@@ -298,6 +308,7 @@ class Navigator {
         forgot_whole_map_ = forgot_whole_map_ || forget_covers_map(forget_radius_m_at(forget_level_ - 1));
       }
       if (failed_ticks_ >= config_.no_path_patience_ticks) {
+        held_ticks_ = 0;
         if (forgot_whole_map_) {
           state_ = NavigatorState::no_path;
         } else {
@@ -328,6 +339,7 @@ class Navigator {
     // The guard may only lower the speed (it never turns).
     const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
+    held_ticks_ = (cmd.translation_mm_s > 0 && out.translation_mm_s == 0) ? held_ticks_ + 1 : 0;
     out.rotation_deg_s = cmd.rotation_deg_s;
   }
 
@@ -408,6 +420,7 @@ class Navigator {
   Cell goal_{0, 0};
   NavigatorState state_ = NavigatorState::idle;
   std::uint32_t failed_ticks_ = 0;
+  std::uint32_t held_ticks_ = 0;  // consecutive ticks the guard stopped the robot on its path
   // Forgetting rounds for this goal: each doubles the radius.
   static constexpr int kMaxForgetLevel = 24;
   int forget_level_ = 0;

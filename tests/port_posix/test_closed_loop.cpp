@@ -107,6 +107,25 @@ TEST_CASE("Closed loop: a dead end between start and goal", "[posix][closed_loop
   check_round_trip(m, {30, 8}, {30, 54});
 }
 
+// A goal inside a closed box can never be reached: the robot must end in a
+// clear state (no_path, after forgetting the whole map), not stand forever
+// held by its guard or drive into the box looking for a way in.
+TEST_CASE("Closed loop: a goal inside a closed box ends in no_path without contact", "[posix][closed_loop]") {
+  GridMap m = bordered(random_blocks_map(100, 100, 0.0, 1));
+  for (int k = 65; k <= 90; ++k) {
+    m.blocked[static_cast<std::size_t>(65) * 100 + k] = 1;
+    m.blocked[static_cast<std::size_t>(90) * 100 + k] = 1;
+    m.blocked[static_cast<std::size_t>(k) * 100 + 65] = 1;
+    m.blocked[static_cast<std::size_t>(k) * 100 + 90] = 1;
+  }
+  ExperimentOptions options;
+  options.legs = 1;
+  const ExperimentReport r = run_experiment(m, {10, 10}, {78, 78}, options);
+  INFO("status " << r.status << " after " << r.ticks << " ticks");
+  CHECK(r.status == "no_path");
+  CHECK(r.collisions == 0);
+}
+
 TEST_CASE("Real time: the loop holds its 0.1 s period", "[posix][closed_loop][realtime]") {
   GridMap m = bordered(random_blocks_map(40, 30, 0.0, 1));
   ExperimentOptions options;
