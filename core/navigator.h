@@ -210,7 +210,8 @@ class Navigator {
     const double driven_mm = std::hypot(pose_.x_m - last_pose_x_m_, pose_.y_m - last_pose_y_m_) * 1e3;
     last_pose_x_m_ = pose_.x_m;
     last_pose_y_m_ = pose_.y_m;
-    if (driven_mm < 1000.0) {  // a longer step is a new origin or odometry reset, not driving
+    // A step longer than 1 m is a changed origin or an odometry reset, not driving.
+    if (driven_mm < 1000.0) {
       for (double& r : last_range_mm_) r = r > driven_mm ? r - driven_mm : 0.0;
     }
     const std::size_t n = in.reading_count < kMaxReadingsPerTick ? in.reading_count : kMaxReadingsPerTick;

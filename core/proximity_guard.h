@@ -53,7 +53,7 @@ class ProximityGuard {
  public:
   static constexpr std::size_t kCapacity = N;
   static constexpr int kMaxSteps = 64;  // bounds the arc walk whatever the configuration
-  static constexpr int kMaxMapSpan = 24;  // cells per side of a map scan, whatever the cell size
+  static constexpr int kMaxMapSpan = 64;  // cells per side of a map scan (0.5 m at 0.008 m cells), around its centre
   static constexpr float kMapSlack = 0.9999f;  // float rounding on a straight slide is no approach
   static constexpr float kSameEchoM2 = 0.03f * 0.03f;  // axis points this close are one echo
 
@@ -163,8 +163,10 @@ class ProximityGuard {
     const float heading_x = static_cast<float>(std::cos(pose.heading_rad)), heading_y = static_cast<float>(std::sin(pose.heading_rad));
     const MapSides<Map> sides{map, static_cast<float>(cell_m > 1e-3 ? cell_m : 1e-3), rx, ry, heading_x, heading_y};
     const float map_reach = reach - static_cast<float>(guard_radius_m_) + map_r;
-    const bool map_near = map != nullptr && sides.nearest_d2(rx, ry, map_reach) < map_reach * map_reach;
-    const float map_start_d2 = map_near ? sides.nearest_d2(rx, ry, map_r) : map_r2;
+    // One scan: the nearest cell within reach is also the nearest within the radius.
+    const float nearest_in_reach = sides.nearest_d2(rx, ry, map_reach);
+    const bool map_near = map != nullptr && nearest_in_reach < map_reach * map_reach;
+    const float map_start_d2 = nearest_in_reach < map_r2 ? nearest_in_reach : map_r2;
     if (near == 0 && !map_near) return config_.horizon_m;
     // Walk the arc in float (single-precision FPU on the M4F): the heading
     // turns by kappa * step per step (y down: a counter-clockwise rotation
@@ -237,12 +239,13 @@ class ProximityGuard {
     // The squared distance from (px, py) to the nearest such cell whose
     // square lies within r; r * r when none does. Bounded by kMaxMapSpan.
     float nearest_d2(float px, float py, float r) const {
-      const int x0 = static_cast<int>(std::floor((px - r) / cell)), y0 = static_cast<int>(std::floor((py - r) / cell));
-      int x1 = static_cast<int>(std::floor((px + r) / cell)), y1 = static_cast<int>(std::floor((py + r) / cell));
-      if (x1 - x0 > kMaxMapSpan) x1 = x0 + kMaxMapSpan;
-      if (y1 - y0 > kMaxMapSpan) y1 = y0 + kMaxMapSpan;
       float nearest = r * r;
       if (map == nullptr) return nearest;
+      // A finer grid than the span allows is scanned within half the span
+      // of the centre's cell, so the cells nearest the disc are always seen.
+      const float reach_cells = r / cell < 0.5f * kMaxMapSpan ? r / cell : 0.5f * kMaxMapSpan;
+      const int x0 = static_cast<int>(std::floor(px / cell - reach_cells)), x1 = static_cast<int>(std::floor(px / cell + reach_cells));
+      const int y0 = static_cast<int>(std::floor(py / cell - reach_cells)), y1 = static_cast<int>(std::floor(py / cell + reach_cells));
       for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
           if (!map->inside(x, y) || !map->occupied(x, y) || !beside(x, y)) continue;

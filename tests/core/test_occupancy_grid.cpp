@@ -11,7 +11,16 @@ using safepath::HimmGrid;
 
 namespace {
 auto ignore = [](int, int) {};
+
+// The sum of f(x, y) over every cell of the 40 x 40 grid.
+template <typename F>
+int sum_over_40(F&& f) {
+  int sum = 0;
+  for (int y = 0; y < 40; ++y)
+    for (int x = 0; x < 40; ++x) sum += f(x, y);
+  return sum;
 }
+}  // namespace
 
 TEST_CASE("HIMM: +3 at the range cell on the axis, -1 along the axis before it", "[core][himm]") {
   HimmGrid<30, 10> g;
@@ -73,9 +82,7 @@ TEST_CASE("HIMM: a trail stays free under any sequence of readings", "[core][him
       cy = std::clamp(cy + (unit(rng) - 0.5) * 2.0, 4.0, 36.0);
       g.mark_trail(cx, cy, 2.5, ignore);
     }
-    int trail_cells = 0;
-    for (int y = 0; y < 40; ++y)
-      for (int x = 0; x < 40; ++x) trail_cells += g.trail(x, y) ? 1 : 0;
+    const int trail_cells = sum_over_40([](int x, int y) { return g.trail(x, y) ? 1 : 0; });
     REQUIRE(trail_cells > 0);
     // Random readings from anywhere, echoes at any range.
     for (int k = 0; k < 2000; ++k) {
@@ -175,17 +182,12 @@ TEST_CASE("HIMM: weak evidence never clears an obstacle", "[core][himm][evidence
         continue;
       }
       ++weak_rays;
-      int before = 0, after = 0;
-      for (int y = 0; y < 40; ++y)
-        for (int x = 0; x < 40; ++x) before += g.certainty(x, y);
+      const auto certainty = [](int x, int y) { return static_cast<int>(g.certainty(x, y)); };
+      const int before = sum_over_40(certainty);
       g.clear_ray(sx, sy, angle, range, [&](int x, int y) { weak_clears += g.occupied(x, y) ? 0 : 1; }, Evidence::weak);
-      for (int y = 0; y < 40; ++y)
-        for (int x = 0; x < 40; ++x) after += g.certainty(x, y);
-      lowered += after < before ? 1 : 0;
+      lowered += sum_over_40(certainty) < before ? 1 : 0;
     }
-    int occupied = 0;
-    for (int y = 0; y < 40; ++y)
-      for (int x = 0; x < 40; ++x) occupied += g.occupied(x, y) ? 1 : 0;
+    const int occupied = sum_over_40([](int x, int y) { return g.occupied(x, y) ? 1 : 0; });
     CHECK(occupied > 0);
     CHECK(weak_rays > 0);
     CHECK(lowered > 0);
