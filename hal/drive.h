@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "core/robot_data.h"
+#include "core/nav/robot_data.h"
 
 namespace safepath::hal {
 

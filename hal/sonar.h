@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/robot_data.h"
+#include "core/nav/robot_data.h"
 
 namespace safepath::hal {
 

@@ -1,14 +1,14 @@
 
 add_executable(safepath_tests
-  core/test_ext_float.cpp
-  core/test_distance_transform.cpp
-  core/test_cdt.cpp
-  core/test_hnn_params.cpp
-  core/test_hnn_field.cpp
-  core/test_hnn_field_paged.cpp
-  core/test_planner_properties.cpp
-  core/test_movingai.cpp
-  core/test_online.cpp
+  core/plan/test_ext_float.cpp
+  core/plan/test_distance_transform.cpp
+  core/plan/test_cdt.cpp
+  core/plan/test_hnn_params.cpp
+  core/plan/test_hnn_field.cpp
+  core/plan/test_hnn_field_paged.cpp
+  core/plan/test_planner_properties.cpp
+  core/plan/test_movingai.cpp
+  core/plan/test_online.cpp
   port_posix/test_grid_map.cpp
   port_posix/test_exploration.cpp
   hal/test_p2os_packet.cpp
@@ -17,11 +17,11 @@ add_executable(safepath_tests
   port_posix/test_aria_motion_replay.cpp
   port_posix/test_closed_loop.cpp
   port_posix/test_campaign.cpp
-  core/test_occupancy_grid.cpp
-  core/test_follower.cpp
-  core/test_sonar_health.cpp
-  core/test_navigator_speed.cpp
-  core/test_proximity_guard.cpp
+  core/nav/test_occupancy_grid.cpp
+  core/nav/test_follower.cpp
+  core/nav/test_sonar_health.cpp
+  core/nav/test_navigator_speed.cpp
+  core/nav/test_proximity_guard.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                   SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")

@@ -14,7 +14,7 @@ set(SAFEPATH_TICK_BUDGET 4800000)
 # Not met: reported, not enforced. The regression ceiling, enforced, is the
 # worst tick plus about 7%; QEMU's instruction counts are exact, so any
 # growth past it is a real regression. Raised from 5,900,000 when the
-# proximity guard (core/proximity_guard.h) came in: in emulated float it
+# proximity guard (core/nav/proximity_guard.h) came in: in emulated float it
 # costs about 0.2 M instructions a tick (worst tick 5,971,280 over the
 # re-recorded run).
 set(SAFEPATH_ENFORCE_TICK_BUDGET OFF CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")

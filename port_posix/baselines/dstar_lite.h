@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 
 namespace safepath::posix {
 

@@ -8,7 +8,7 @@
 #include <random>
 #include <thread>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
 

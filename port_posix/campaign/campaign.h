@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 #include "port_posix/firmware/experiment.h"
 #include "port_posix/maps/grid_map.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 #include "port_posix/output/printable.h"
 
 namespace safepath::posix {

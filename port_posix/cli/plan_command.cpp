@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/plan_options.h"

@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "core/hnn_params.h"
-#include "core/planner.h"
+#include "core/plan/hnn_params.h"
+#include "core/plan/planner.h"
 #include "port_posix/cli/arguments.h"
 #include "port_posix/maps/grid_map.h"
 

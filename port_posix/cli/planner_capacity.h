@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 #include "port_posix/maps/grid_map.h"
 
 namespace safepath::posix {

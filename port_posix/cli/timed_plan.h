@@ -4,7 +4,7 @@
 
 #include <chrono>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 
 namespace safepath::posix {
 

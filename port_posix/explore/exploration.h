@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "core/grid_explorer.h"
+#include "port_posix/explore/grid_explorer.h"
 #include "port_posix/baselines/astar.h"
 #include "port_posix/baselines/dstar_lite.h"
 #include "port_posix/explore/grid_sensor.h"

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 #include "port_posix/maps/grid_map.h"
 #include "port_posix/output/svg_scene.h"
 

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "core/grid_explorer.h"
+#include "port_posix/explore/grid_explorer.h"
 #include "port_posix/maps/grid_map.h"
 
 namespace safepath::posix {

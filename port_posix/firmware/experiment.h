@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/grid.h"
-#include "core/navigator.h"
+#include "core/plan/grid.h"
+#include "core/nav/navigator.h"
 #include "port_posix/maps/grid_map.h"
 #include "port_posix/output/svg_scene.h"
 #include "port_posix/serial/faulty_link.h"

@@ -1,17 +1,19 @@
 // The firmware wired for a POSIX host: the portable P2OS client over any
-// serial port, feeding the navigator, in one 0.1 s tick. The same objects,
-// placed statically, are what a microcontroller build links.
+// serial port, feeding the navigator, in one 0.1 s tick. It runs the host's
+// fast planner layout (Planner<W, H>); a microcontroller links the same
+// loop, client and navigator with a compact layout (core/app/firmware_config.h),
+// whose decisions the on-target tests replay.
 #pragma once
 
 #include <chrono>
 #include <cstdint>
 
-#include "core/navigator.h"
-#include "hal/firmware_loop.h"
+#include "core/nav/navigator.h"
+#include "core/app/firmware_loop.h"
 
 namespace safepath::posix {
 
-constexpr std::uint64_t kTickPeriodUs = hal::kTickPeriodUs;
+constexpr std::uint64_t kTickPeriodUs = app::kTickPeriodUs;
 
 struct TickRecord {
   std::uint64_t time_us = 0;
@@ -21,7 +23,7 @@ struct TickRecord {
   double compute_us = 0.0;  // host time spent in this tick
 };
 
-// The freestanding firmware loop (hal/firmware_loop.h) with host timing.
+// The freestanding firmware loop (core/app/firmware_loop.h) with host timing.
 template <int W, int H>
 class RobotFirmware {
  public:
@@ -38,7 +40,7 @@ class RobotFirmware {
 
   TickRecord tick(std::uint64_t now_us) {
     const auto t0 = std::chrono::steady_clock::now();
-    const hal::FirmwareTick tick = loop_.tick(now_us);
+    const app::FirmwareTick tick = loop_.tick(now_us);
     TickRecord record;
     record.time_us = now_us;
     record.output = tick.output;
@@ -52,7 +54,7 @@ class RobotFirmware {
   const hal::p2os::P2osClient& client() const { return loop_.client(); }
 
  private:
-  hal::FirmwareLoop<W, H> loop_;
+  app::FirmwareLoop<W, H> loop_;
   ParamCheck check_ = ParamCheck::ok;
 };
 

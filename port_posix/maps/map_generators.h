@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <random>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 #include "port_posix/maps/grid_map.h"
 
 namespace safepath::posix {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 #include "port_posix/output/svg_scene.h"
 
 namespace safepath::posix {

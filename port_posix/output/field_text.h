@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <string>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 
 namespace safepath::posix {
 

@@ -5,7 +5,10 @@
 #     heap and no exceptions);
 #  2. the translation unit that includes every core and hal header
 #     (freestanding_check.cpp) pulls in none of the hosted headers below,
-#     transitively (the compiler's -M list).
+#     transitively (the compiler's -M list);
+#  3. the layers include only downwards: core/plan/ nothing above it,
+#     core/nav/ only core/plan/, hal/ only core/nav/robot_data.h of the
+#     core, core/app/ anything of core/ and hal/.
 # So an `#include <iostream>` or <vector> fails on the host build first.
 #   cmake -DSOURCE_DIR=... -DCXX=... -P tests/core/check_freestanding_includes.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -22,6 +25,33 @@ foreach(source IN LISTS sources)
     string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*<([^>]+)>.*" "\\1" header "${line}")
     if(NOT header IN_LIST allowed)
       list(APPEND problems "${source} includes <${header}>, which is not on the freestanding list")
+    endif()
+  endforeach()
+endforeach()
+
+# Project includes per layer: the folders a file in each may include from.
+set(layer_core/plan core/plan)
+set(layer_core/nav core/plan core/nav)
+set(layer_hal hal core/nav/robot_data.h)
+set(layer_core/app core/plan core/nav core/app hal)
+foreach(source IN LISTS sources)
+  string(REGEX MATCH "^(core/plan|core/nav|core/app|hal)/" layer "${source}")
+  if(NOT layer)
+    continue()
+  endif()
+  string(REGEX REPLACE "/$" "" layer "${layer}")
+  file(STRINGS "${SOURCE_DIR}/${source}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"")
+  foreach(line IN LISTS includes)
+    string(REGEX REPLACE "^[ \t]*#[ \t]*include[ \t]*\"([^\"]+)\".*" "\\1" header "${line}")
+    set(allowed_here FALSE)
+    foreach(prefix IN LISTS layer_${layer})
+      string(FIND "${header}" "${prefix}" at)
+      if(at EQUAL 0)
+        set(allowed_here TRUE)
+      endif()
+    endforeach()
+    if(NOT allowed_here)
+      list(APPEND problems "${source} includes \"${header}\", above its layer ${layer}/")
     endif()
   endforeach()
 endforeach()

@@ -1,13 +1,13 @@
 // Compiled with -fno-exceptions -fno-rtti: every core header must build so.
-#include "core/cdt.h"
-#include "core/distance_transform.h"
-#include "core/ext_float.h"
-#include "core/grid.h"
-#include "core/hnn_field.h"
-#include "core/hnn_params.h"
-#include "core/path.h"
-#include "core/planner.h"
-#include "core/status.h"
+#include "core/plan/cdt.h"
+#include "core/plan/distance_transform.h"
+#include "core/plan/ext_float.h"
+#include "core/plan/grid.h"
+#include "core/plan/hnn_field.h"
+#include "core/plan/hnn_params.h"
+#include "core/plan/path.h"
+#include "core/plan/planner.h"
+#include "core/plan/status.h"
 
 namespace {
 // Instantiate the templates so their bodies are compiled, not only parsed.
@@ -45,12 +45,12 @@ int safepath_freestanding_client_check() {
   return static_cast<int>(g_client.link_state());
 }
 
-#include "core/follower.h"
-#include "core/grid_pose.h"
-#include "core/navigator.h"
-#include "core/proximity_guard.h"
-#include "hal/firmware_loop.h"
-#include "core/occupancy_grid.h"
+#include "core/nav/follower.h"
+#include "core/nav/grid_pose.h"
+#include "core/nav/navigator.h"
+#include "core/nav/proximity_guard.h"
+#include "core/app/firmware_loop.h"
+#include "core/nav/occupancy_grid.h"
 
 namespace {
 safepath::Navigator<24, 24> g_navigator;
@@ -64,8 +64,8 @@ int safepath_freestanding_navigator_check() {
   return static_cast<int>(g_navigator.tick(in).state);
 }
 
-#include "core/grid_explorer.h"
-#include "toolchain/firmware/firmware_config.h"
+#include "port_posix/explore/grid_explorer.h"
+#include "core/app/firmware_config.h"
 
 namespace {
 // The firmware's own configurations (compact planners, fixed-point and

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <new>
 
-#include "core/grid_explorer.h"
-#include "core/navigator.h"
-#include "core/planner.h"
+#include "port_posix/explore/grid_explorer.h"
+#include "core/nav/navigator.h"
+#include "core/plan/planner.h"
 #include "port_posix/maps/map_generators.h"
 
 namespace {

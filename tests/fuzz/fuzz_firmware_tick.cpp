@@ -5,7 +5,7 @@
 // navigator's state stays one of its own.
 #include <deque>
 
-#include "hal/firmware_loop.h"
+#include "core/app/firmware_loop.h"
 #include "port_posix/serial/memory_serial.h"
 #include "tests/fuzz/fuzz_input.h"
 #include "tests/support/scripted_robot.h"
@@ -16,7 +16,7 @@ using namespace safepath::hal::p2os;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::FuzzInput in(data, size);
   posix::MemorySerialPair link;
-  hal::FirmwareLoop<32, 32> loop(link.a);
+  app::FirmwareLoop<32, 32> loop(link.a);
   NavigatorConfig config;
   if (loop.configure(config) != ParamCheck::ok) __builtin_trap();
   loop.start(0, GridPose{0.55, 0.55, 0.0});
@@ -43,7 +43,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       testing::robot_sends_sip(link, sip);
     }
     now += 100000;
-    const hal::FirmwareTick t = loop.tick(now);
+    const app::FirmwareTick t = loop.tick(now);
     SAFEPATH_FUZZ_CHECK(t.output.translation_mm_s >= 0 && t.output.translation_mm_s <= 250);
     SAFEPATH_FUZZ_CHECK(t.output.rotation_deg_s >= -60 && t.output.rotation_deg_s <= 60);
     if (!t.link_up) SAFEPATH_FUZZ_CHECK(t.output.translation_mm_s == 0 && t.output.rotation_deg_s == 0);

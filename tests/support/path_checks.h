@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 #include "tests/support/oracle.h"
 
 namespace safepath::test {

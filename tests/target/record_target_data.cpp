@@ -26,7 +26,7 @@
 #include "port_posix/p2sim/robot_sim.h"
 #include "port_posix/serial/memory_serial.h"
 #include "tests/target/recording.h"
-#include "toolchain/firmware/firmware_config.h"
+#include "core/app/firmware_config.h"
 
 using namespace safepath;
 using safepath::target::RecordedReading;
@@ -164,9 +164,9 @@ std::string recorded_run() {
     robot_stream.insert(robot_stream.end(), out.begin(), out.end());
     (void)link.b.write(out.data(), out.size());
     out.clear();
-    if (sim_us % hal::kTickPeriodUs != 0) continue;
+    if (sim_us % app::kTickPeriodUs != 0) continue;
     const std::size_t client_mark = link.a_to_b->size();
-    const hal::FirmwareTick t = firmware->tick(sim_us);
+    const app::FirmwareTick t = firmware->tick(sim_us);
     const std::vector<std::uint8_t> written(link.a_to_b->begin() + static_cast<std::ptrdiff_t>(client_mark), link.a_to_b->end());
     const std::size_t client_offset = client_stream.size();
     client_stream.insert(client_stream.end(), written.begin(), written.end());

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/navigator.h"
-#include "core/planner.h"
+#include "core/nav/navigator.h"
+#include "core/plan/planner.h"
 
 namespace safepath::target {
 

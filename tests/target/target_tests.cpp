@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "toolchain/firmware/firmware_config.h"
+#include "core/app/firmware_config.h"
 // The paths of this core's potential (firmware_config.h); the recorded
 // run is the same for both.
 #if SAFEPATH_FIRMWARE_FPU
@@ -201,7 +201,7 @@ void check_firmware_ticks() {
     if (!g_port.feed(golden::kRobotBytes + t.robot_offset, t.robot_count)) fail("tick", "replay queue full", k);
     g_port.clear_written();
     instruction_counter_start();
-    const hal::FirmwareTick r = g_firmware.tick(t.time_us);
+    const app::FirmwareTick r = g_firmware.tick(t.time_us);
     const std::uint64_t instructions = instructions_elapsed();
     g_tick_instructions[k] = static_cast<std::uint32_t>(instructions);
     total += instructions;

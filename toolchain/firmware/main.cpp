@@ -3,7 +3,7 @@
 // from a 0.1 s timer; here main runs a few ticks against the UART stub
 // (no robot answers, so the client keeps trying to connect) and exits, so
 // the image can also be started under QEMU.
-#include "toolchain/firmware/firmware_config.h"
+#include "core/app/firmware_config.h"
 #include "toolchain/firmware/uart_stub.h"
 #include "toolchain/startup/semihosting.h"
 
@@ -40,7 +40,7 @@ extern "C" int app_main() {
   g_firmware.start(0, safepath::firmware::firmware_origin(config));
   g_firmware.set_goal(safepath::Cell{88, 78});
   for (std::uint64_t tick = 1; tick <= 20; ++tick) {
-    (void)g_firmware.tick(tick * safepath::hal::kTickPeriodUs);
+    (void)g_firmware.tick(tick * safepath::app::kTickPeriodUs);
   }
   const bool waiting = g_firmware.client().link_state() != safepath::hal::p2os::LinkState::connected;
   safepath::board::semihost_write(waiting ? "safepath-firmware: 20 ticks, no robot on the UART (as expected)\n"

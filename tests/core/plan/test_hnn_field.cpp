@@ -5,7 +5,7 @@
 #include <memory>
 #include <type_traits>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
 #include "tests/support/oracle.h"

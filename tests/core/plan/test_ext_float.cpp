@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/ext_float.h"
+#include "core/plan/ext_float.h"
 
 using safepath::ExtFloat;
 

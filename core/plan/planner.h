@@ -30,16 +30,16 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/cdt.h"
-#include "core/distance_transform.h"
-#include "core/ext_float.h"
-#include "core/grid.h"
-#include "core/hnn_field.h"
-#include "core/hnn_field_fixed.h"
-#include "core/hnn_field_paged.h"
-#include "core/hnn_params.h"
-#include "core/path.h"
-#include "core/status.h"
+#include "core/plan/cdt.h"
+#include "core/plan/distance_transform.h"
+#include "core/plan/ext_float.h"
+#include "core/plan/grid.h"
+#include "core/plan/hnn_field.h"
+#include "core/plan/hnn_field_fixed.h"
+#include "core/plan/hnn_field_paged.h"
+#include "core/plan/hnn_params.h"
+#include "core/plan/path.h"
+#include "core/plan/status.h"
 
 namespace safepath {
 

@@ -7,8 +7,8 @@
 // use these types.
 #pragma once
 
-#include "core/planner.h"
-#include "hal/firmware_loop.h"
+#include "core/plan/planner.h"
+#include "core/app/firmware_loop.h"
 
 namespace safepath::firmware {
 
@@ -26,7 +26,7 @@ constexpr PlannerMemory kFirmwareMemory = PlannerMemory::compact;
 template <PlannerMemory Memory>
 using FirmwarePlannerFor = Planner<kMapCells, kMapCells, kMaxPathCells, kMaxSafeDistanceCells, Memory>;
 template <PlannerMemory Memory>
-using FirmwareLoopFor = hal::FirmwareLoop<kMapCells, kMapCells, FirmwarePlannerFor<Memory>>;
+using FirmwareLoopFor = app::FirmwareLoop<kMapCells, kMapCells, FirmwarePlannerFor<Memory>>;
 using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;
 using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 

@@ -3,7 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
 #include "tests/support/oracle.h"

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
-#include "core/grid_pose.h"
+#include "core/nav/grid_pose.h"
 
 namespace safepath {
 

@@ -26,7 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/grid_pose.h"
+#include "core/nav/grid_pose.h"
 
 namespace safepath {
 

@@ -8,9 +8,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/grid.h"
-#include "core/planner.h"
-#include "core/status.h"
+#include "core/plan/grid.h"
+#include "core/plan/planner.h"
+#include "core/plan/status.h"
 
 namespace safepath {
 

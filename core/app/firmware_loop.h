@@ -9,17 +9,17 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/navigator.h"
+#include "core/nav/navigator.h"
 #include "hal/p2os/client.h"
 #include "hal/p2os/robot_params.h"
 
-namespace safepath::hal {
+namespace safepath::app {
 
 constexpr std::uint64_t kTickPeriodUs = 100000;  // the paper's 0.1 s decision period
 
 struct FirmwareTick {
   NavigatorOutput output{};
-  p2os::LinkState link = p2os::LinkState::disconnected;
+  hal::p2os::LinkState link = hal::p2os::LinkState::disconnected;
   bool link_up = false;            // the navigator saw a connected robot this tick
   DriveState drive{};              // what the client decoded from the robot
   SonarReading readings[32] = {};  // the readings handed to the navigator
@@ -32,8 +32,8 @@ class FirmwareLoop {
   using NavigatorType = Navigator<W, H, PlannerT>;
   static_assert(NavigatorType::kMaxReadingsPerTick <= 32, "FirmwareTick holds 32 readings");
 
-  FirmwareLoop(SerialPort& port, const p2os::RobotParams& robot = p2os::kP2dx,
-               p2os::RobotMatch match = p2os::RobotMatch::same_subclass)
+  FirmwareLoop(hal::SerialPort& port, const hal::p2os::RobotParams& robot = hal::p2os::kP2dx,
+               hal::p2os::RobotMatch match = hal::p2os::RobotMatch::same_subclass)
       : client_(port, robot, match), robot_(robot) {}
 
   ParamCheck configure(const NavigatorConfig& config) { return navigator_.configure(config); }
@@ -56,7 +56,7 @@ class FirmwareLoop {
     in.now_us = now_us;
     // Only a connected client drives: link_lost and recovering send stops
     // of their own, and the navigator commands nothing until it is back.
-    in.link_up = client_.link_state() == p2os::LinkState::connected;
+    in.link_up = client_.link_state() == hal::p2os::LinkState::connected;
     in.drive = client_.state();
     in.readings = result.readings;
     in.reading_count = result.reading_count;
@@ -72,12 +72,12 @@ class FirmwareLoop {
   }
 
   const NavigatorType& navigator() const { return navigator_; }
-  const p2os::P2osClient& client() const { return client_; }
+  const hal::p2os::P2osClient& client() const { return client_; }
 
  private:
-  p2os::P2osClient client_;
-  const p2os::RobotParams& robot_;
+  hal::p2os::P2osClient client_;
+  const hal::p2os::RobotParams& robot_;
   NavigatorType navigator_;
 };
 
-}  // namespace safepath::hal
+}  // namespace safepath::app

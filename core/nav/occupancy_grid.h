@@ -6,7 +6,7 @@
 // or beyond the range limit mark nothing. What a cleared ray may lower
 // depends on its evidence (Evidence below): direct evidence lowers any
 // cell, weak evidence only cells that are not obstacles. The navigator
-// says which rays are which (core/navigator.h, map_readings).
+// says which rays are which (core/nav/navigator.h, map_readings).
 // Why these rules: README, "The sonar map (HIMM)".
 #pragma once
 

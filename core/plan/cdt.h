@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <cstring>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 
 namespace safepath {
 

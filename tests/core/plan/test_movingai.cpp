@@ -8,7 +8,7 @@
 #include <sstream>
 #include <vector>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/grid_map.h"
 #include "tests/support/path_checks.h"

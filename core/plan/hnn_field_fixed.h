@@ -21,9 +21,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/ext_float.h"
-#include "core/grid.h"
-#include "core/hnn_params.h"
+#include "core/plan/ext_float.h"
+#include "core/plan/grid.h"
+#include "core/plan/hnn_params.h"
 
 namespace safepath {
 

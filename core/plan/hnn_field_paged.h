@@ -46,9 +46,9 @@
 #include <cstdint>
 #include <cstring>
 
-#include "core/ext_float.h"
-#include "core/grid.h"
-#include "core/hnn_params.h"
+#include "core/plan/ext_float.h"
+#include "core/plan/grid.h"
+#include "core/plan/hnn_params.h"
 
 namespace safepath {
 

@@ -10,13 +10,13 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/follower.h"
-#include "core/grid_pose.h"
-#include "core/occupancy_grid.h"
-#include "core/planner.h"
-#include "core/proximity_guard.h"
-#include "core/robot_data.h"
-#include "core/sonar_health.h"
+#include "core/nav/follower.h"
+#include "core/nav/grid_pose.h"
+#include "core/nav/occupancy_grid.h"
+#include "core/plan/planner.h"
+#include "core/nav/proximity_guard.h"
+#include "core/nav/robot_data.h"
+#include "core/nav/sonar_health.h"
 
 namespace safepath {
 

@@ -21,10 +21,10 @@
 #include <cstdint>
 #include <cstring>
 
-#include "core/ext_float.h"
-#include "core/grid.h"
-#include "core/hnn_params.h"
-#include "core/lanes.h"
+#include "core/plan/ext_float.h"
+#include "core/plan/grid.h"
+#include "core/plan/hnn_params.h"
+#include "core/plan/lanes.h"
 
 namespace safepath {
 

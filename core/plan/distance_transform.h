@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <type_traits>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 
 namespace safepath {
 

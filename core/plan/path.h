@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 
 namespace safepath {
 

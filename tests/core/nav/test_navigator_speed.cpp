@@ -4,7 +4,7 @@
 // the next reading.
 #include <catch2/catch.hpp>
 
-#include "core/navigator.h"
+#include "core/nav/navigator.h"
 
 using namespace safepath;
 

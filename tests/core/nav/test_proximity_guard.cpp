@@ -6,7 +6,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/proximity_guard.h"
+#include "core/nav/proximity_guard.h"
 
 using namespace safepath;
 

@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "core/sonar_health.h"
+#include "core/nav/sonar_health.h"
 
 using namespace safepath;
 

@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "core/grid.h"
+#include "core/plan/grid.h"
 
 namespace safepath {
 

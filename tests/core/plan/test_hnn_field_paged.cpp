@@ -1,4 +1,4 @@
-// The paged-float field (core/hnn_field_paged.h) keeps its pages and trust
+// The paged-float field (core/plan/hnn_field_paged.h) keeps its pages and trust
 // bits across decisions and map edits; a stale page read as trusted would
 // be off by 2^192. These tests compare a long-lived planner, after every
 // burst of edits, with a fresh one on the same map.
@@ -9,7 +9,7 @@
 #include <memory>
 #include <random>
 
-#include "core/planner.h"
+#include "core/plan/planner.h"
 
 using namespace safepath;
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/occupancy_grid.h"
+#include "core/nav/occupancy_grid.h"
 
 using safepath::Evidence;
 using safepath::HimmGrid;

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/follower.h"
+#include "core/nav/follower.h"
 
 using namespace safepath;
 

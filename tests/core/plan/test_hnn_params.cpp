@@ -3,8 +3,8 @@
 #include <cmath>
 #include <string>
 
-#include "core/hnn_params.h"
-#include "core/planner.h"
+#include "core/plan/hnn_params.h"
+#include "core/plan/planner.h"
 
 using namespace safepath;
 
