@@ -1,5 +1,6 @@
 
 add_executable(safepath_tests
+  core/app/test_firmware_loop.cpp
   core/plan/test_ext_float.cpp
   core/plan/test_distance_transform.cpp
   core/plan/test_cdt.cpp

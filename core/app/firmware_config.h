@@ -7,8 +7,10 @@
 // use these types.
 #pragma once
 
-#include "core/plan/planner.h"
 #include "core/app/firmware_loop.h"
+#include "core/nav/navigator.h"
+#include "core/plan/planner.h"
+#include "hal/p2os/client.h"
 
 namespace safepath::firmware {
 
@@ -25,8 +27,13 @@ constexpr PlannerMemory kFirmwareMemory = PlannerMemory::compact;
 #endif
 template <PlannerMemory Memory>
 using FirmwarePlannerFor = Planner<kMapCells, kMapCells, kMaxPathCells, kMaxSafeDistanceCells, Memory>;
+// The robot: a Pioneer 2 over P2OS on one serial port (the client is the
+// link, the sonar and the drive). Another robot replaces this type.
+using FirmwareRobot = hal::p2os::P2osClient;
 template <PlannerMemory Memory>
-using FirmwareLoopFor = app::FirmwareLoop<kMapCells, kMapCells, FirmwarePlannerFor<Memory>>;
+using FirmwareNavigatorFor = Navigator<kMapCells, kMapCells, FirmwarePlannerFor<Memory>>;
+template <PlannerMemory Memory>
+using FirmwareLoopFor = app::FirmwareLoop<FirmwareNavigatorFor<Memory>, FirmwareRobot, FirmwareRobot, FirmwareRobot>;
 using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;
 using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 

@@ -19,7 +19,24 @@ struct GridPose {
   double heading_rad = 0.0;
 };
 
-inline double wrap_angle(double a) { return std::remainder(a, 2.0 * kPiValue); }
+// Wraps an angle to [-pi, pi]. Every angle the robot computes is a heading
+// plus or minus at most one turn (|a| <= 3 pi): there one subtraction of
+// 2 pi is exact (Sterbenz: a and 2 pi are within a factor 2), so the result
+// is std::remainder(a, 2 pi) bit for bit, without the libm fmod that costs
+// a microcontroller 1.3 KB of flash and a loop per call. Larger angles lose
+// a rounded multiple of 2 pi (no longer exact, still in range).
+inline double wrap_angle(double a) {
+  constexpr double kTwoPi = 2.0 * kPiValue;
+  if (a > kPiValue) {
+    a -= kTwoPi;
+  } else if (a < -kPiValue) {
+    a += kTwoPi;
+  } else {
+    return a;
+  }
+  if (a > kPiValue || a < -kPiValue) a -= kTwoPi * std::floor(a / kTwoPi + 0.5);
+  return a;
+}
 
 // origin: the map pose at which odometry was (0, 0, 0).
 inline GridPose from_odometry(const GridPose& origin, double x_mm, double y_mm, double theta_deg) {

@@ -42,21 +42,23 @@ struct NavigatorConfig {
   double beam_flank_rad = 0.26;     // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
   double clearance_margin_mm = 50.0;  // added to the robot radius for C-space
   double free_growth_mm = 150.0;      // a disc's free distance grows at most this per reading
-  // No path: turn in place for this many ticks to let the sonars re-examine
-  // the surroundings (sonar artefacts fade as rays pass through them) before
-  // giving up.
-  std::uint32_t no_path_patience_ticks = 60;
-  // Ticks the guard may hold the robot still on a usable path before that
-  // counts as no path (longer than the guard's 4 s echo memory, so one
+  // No path: turn in place this long to let the sonars re-examine the
+  // surroundings (sonar artefacts fade as rays pass through them) before
+  // giving up. Durations are measured from the ticks' times (now_us), so
+  // they hold at any control period.
+  std::uint32_t no_path_patience_us = 6000000;
+  // How long the guard may hold the robot still on a usable path before
+  // that counts as no path (longer than the guard's 4 s echo memory, so one
   // spurious echo only pauses the robot).
-  std::uint32_t held_patience_ticks = 60;
+  std::uint32_t held_patience_us = 6000000;
   std::int16_t search_turn_deg_s = 30;
   // Half-way through that search, forget what was mapped within this radius
   // (sonar artefacts can box the robot in); turning in place re-maps it
   // from fresh readings before the robot moves again. When the search
   // fails again for the same goal, the radius doubles (a phantom that
   // closes a doorway can be metres away), up to the whole map; the robot's
-  // trail is never forgotten. no_path only after the whole map was.
+  // trail is never forgotten. no_path when a search fails again after the
+  // whole map was forgotten.
   double forget_radius_m = 1.0;
   HimmConfig himm{};
   FollowerConfig follower{};
@@ -140,8 +142,8 @@ class Navigator {
   void set_goal(Cell goal) {
     goal_ = goal;
     state_ = NavigatorState::navigating;
-    failed_ticks_ = 0;
-    held_ticks_ = 0;
+    failed_us_ = 0;
+    held_us_ = 0;
     forget_level_ = 0;
     forgot_whole_map_ = false;
   }
@@ -150,6 +152,12 @@ class Navigator {
   NavigatorOutput tick(const NavigatorInput& in) {
     NavigatorOutput out;
     pose_ = from_odometry(origin_, in.drive.odometry.x_mm, in.drive.odometry.y_mm, in.drive.odometry.theta_deg);
+    // The time this tick stands for: since the previous one (none before the
+    // first; a clock that steps back counts nothing; 32 bits hold 71 minutes,
+    // a longer gap counts as that).
+    const std::uint64_t since_last_us = (have_ticked_ && in.now_us > now_us_) ? in.now_us - now_us_ : 0;
+    const std::uint32_t elapsed_us = since_last_us < kMaxElapsedUs ? static_cast<std::uint32_t>(since_last_us) : kMaxElapsedUs;
+    have_ticked_ = true;
     now_us_ = in.now_us;
     if (!in.link_up) {
       if (state_ == NavigatorState::navigating) state_ = NavigatorState::link_lost;
@@ -164,7 +172,7 @@ class Navigator {
       out.state = state_;
       return out;
     }
-    act(out);
+    act(out, elapsed_us);
     out.state = state_;
     return out;
   }
@@ -283,7 +291,7 @@ class Navigator {
     }
   }
 
-  void act(NavigatorOutput& out) {
+  void act(NavigatorOutput& out, std::uint32_t elapsed_us) {
     const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
     const Cell start = nearest_unblocked(here);
     // A goal inside grown C-space (or under a sonar artefact) is approached
@@ -296,24 +304,34 @@ class Navigator {
     // each a steepest-ascent step towards the goal.
     const bool usable = status == PlanStatus::ok || (status == PlanStatus::path_too_long && !planner_.path().empty());
     // Held: the guard has kept the robot from driving the path for
-    // held_patience_ticks (what it guards against is not in the plan, such
+    // held_patience_us (what it guards against is not in the plan, such
     // as an echo the map has not confirmed): search as if there were no
     // path, for one full patience, so a robot that cannot move ends in a
     // clear state (no_path) instead of standing forever.
-    if (!usable || held_ticks_ >= config_.held_patience_ticks) {
-      ++failed_ticks_;
-      if (failed_ticks_ == config_.no_path_patience_ticks / 2) {
+    if (!usable || held_us_ >= config_.held_patience_us) {
+      const std::uint32_t failed_before_us = failed_us_;
+      failed_us_ = saturating_add(failed_us_, elapsed_us);
+      const std::uint32_t half_us = config_.no_path_patience_us / 2;
+      if (failed_before_us < half_us && failed_us_ >= half_us) {
+        // The whole map was forgotten and mapped again from fresh readings,
+        // and the search fails again: give up. (Waiting for a full patience
+        // of failing instead never ends when each forgetting opens a path
+        // for a moment: the robot would drive, fail and forget forever.)
+        if (forgot_whole_map_) {
+          state_ = NavigatorState::no_path;
+          return;
+        }
         const auto on_change = [this](int x, int y) { planner_.set_obstacle(Cell{x, y}, himm_.occupied(x, y)); };
         himm_.clear_disc(pose_.x_m / res_m(), pose_.y_m / res_m(), forget_radius_m() / res_m(), on_change);
         if (forget_level_ < kMaxForgetLevel) ++forget_level_;
         forgot_whole_map_ = forgot_whole_map_ || forget_covers_map(forget_radius_m_at(forget_level_ - 1));
       }
-      if (failed_ticks_ >= config_.no_path_patience_ticks) {
-        held_ticks_ = 0;
+      if (failed_us_ >= config_.no_path_patience_us) {
+        held_us_ = 0;
         if (forgot_whole_map_) {
           state_ = NavigatorState::no_path;
         } else {
-          failed_ticks_ = 0;  // search again, forgetting wider half-way
+          failed_us_ = 0;  // search again, forgetting wider half-way
           out.rotation_deg_s = config_.search_turn_deg_s;
         }
       } else {
@@ -321,7 +339,7 @@ class Navigator {
       }
       return;
     }
-    failed_ticks_ = 0;
+    failed_us_ = 0;
     const auto& path = planner_.path();
     std::size_t ahead = static_cast<std::size_t>(config_.lookahead_cells);
     if (ahead > path.size() - 1) ahead = path.size() - 1;
@@ -340,7 +358,7 @@ class Navigator {
     // The guard may only lower the speed (it never turns).
     const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
-    held_ticks_ = (cmd.translation_mm_s > 0 && out.translation_mm_s == 0) ? held_ticks_ + 1 : 0;
+    held_us_ = (cmd.translation_mm_s > 0 && out.translation_mm_s == 0) ? saturating_add(held_us_, elapsed_us) : 0;
     out.rotation_deg_s = cmd.rotation_deg_s;
   }
 
@@ -420,8 +438,11 @@ class Navigator {
   GridPose pose_{};
   Cell goal_{0, 0};
   NavigatorState state_ = NavigatorState::idle;
-  std::uint32_t failed_ticks_ = 0;
-  std::uint32_t held_ticks_ = 0;  // consecutive ticks the guard stopped the robot on its path
+  bool have_ticked_ = false;
+  static constexpr std::uint32_t kMaxElapsedUs = 0xFFFFFFFFu;
+  static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) { return b > kMaxElapsedUs - a ? kMaxElapsedUs : a + b; }
+  std::uint32_t failed_us_ = 0;  // how long the search for a path has failed
+  std::uint32_t held_us_ = 0;    // how long the guard has stopped the robot on its path
   // Forgetting rounds for this goal: each doubles the radius.
   static constexpr int kMaxForgetLevel = 24;
   int forget_level_ = 0;

@@ -1,5 +1,5 @@
 // A portable, allocation-free P2OS client: the robot's sonar and drive over
-// any serial port. Call tick() from the control loop (every 100 ms or more
+// any serial port. Call service() from the control loop (every 100 ms or more
 // often): it reads and parses bytes, runs the SYNC0/1/2 handshake with
 // time-outs, retries and back-off, opens the robot, enables the motors and
 // sonar, keeps the link alive and watches it.
@@ -27,6 +27,7 @@
 #include "hal/p2os/packet.h"
 #include "hal/p2os/robot_params.h"
 #include "hal/p2os/sip.h"
+#include "hal/robot_link.h"
 #include "hal/serial_port.h"
 #include "hal/sonar.h"
 
@@ -72,7 +73,7 @@ enum class RobotMatch : unsigned char {
   any,            // the user named the parameters: drive whatever answers
 };
 
-class P2osClient final : public Sonar, public Drive {
+class P2osClient final : public RobotLink, public Sonar, public Drive {
  public:
   static constexpr std::uint64_t kReplyTimeoutUs = 1000000;    // per SYNC step, as ARIA
   static constexpr std::uint64_t kLinkTimeoutUs = 400000;      // no SIP this long: link lost (4 SIP periods)
@@ -87,14 +88,15 @@ class P2osClient final : public Sonar, public Drive {
   P2osClient(SerialPort& port, const RobotParams& params, RobotMatch match = RobotMatch::same_subclass)
       : port_(port), params_(params), match_(match) {}
 
+  // ---- RobotLink ----
   // Starts (or restarts) the handshake.
-  void connect(std::uint64_t now_us) {
+  void open(std::uint64_t now_us) override {
     refusal_ = Refusal::none;
     backoff_us_ = kFirstBackoffUs;
     start_handshake(now_us);
   }
   // ENABLE 0 then CLOSE, as ARIA disconnects.
-  void close(std::uint64_t now_us) {
+  void close(std::uint64_t now_us) override {
     if (state_ == LinkState::disconnected) return;
     send_int(command::kEnable, 0, now_us);
     send_int(command::kClose, 1, now_us);
@@ -102,8 +104,7 @@ class P2osClient final : public Sonar, public Drive {
   }
 
   // One loop iteration of I/O at now_us.
-  void tick(std::uint64_t now_us) {
-    now_us_ = now_us;
+  void service(std::uint64_t now_us) override {
     receive(now_us);
     switch (state_) {
       case LinkState::disconnected:
@@ -128,7 +129,9 @@ class P2osClient final : public Sonar, public Drive {
         }
         break;
       case LinkState::link_lost:
-        if (port_closed_ || now_us >= lost_since_us_ + kReconnectAfterUs) {
+        // A closed port reconnects at the next call with a later time, not
+        // in the same tick: link_lost is always seen by the loop once.
+        if ((port_closed_ && now_us > lost_since_us_) || now_us >= lost_since_us_ + kReconnectAfterUs) {
           start_handshake(now_us);
         } else if (now_us >= last_stop_us_ + kKeepAliveUs) {
           send_stop(now_us);
@@ -138,6 +141,8 @@ class P2osClient final : public Sonar, public Drive {
   }
 
   LinkState link_state() const { return state_; }
+  // link_lost and recovering send stops of their own; only connected drives.
+  bool ready() const override { return state_ == LinkState::connected; }
   std::uint32_t link_losses() const { return link_losses_; }
   std::uint32_t handshake_failures() const { return handshake_failures_; }
   std::uint32_t bad_packets() const { return parser_.bad_checksums() + parser_.bad_counts(); }
@@ -163,21 +168,21 @@ class P2osClient final : public Sonar, public Drive {
     wanted_translation_ = wanted_rotation_ = 0;
   }
   // Sets each wheel directly (VEL2, in Vel2Divisor units of mm/s).
-  DriveStatus set_wheels(std::int16_t left_mm_s, std::int16_t right_mm_s) {
+  DriveStatus set_wheels(std::int16_t left_mm_s, std::int16_t right_mm_s, std::uint64_t now_us) {
     if (state_ != LinkState::connected) return DriveStatus::not_connected;
     const long l = std::lround(left_mm_s / params_.vel2_divisor_mm_s);
     const long r = std::lround(right_mm_s / params_.vel2_divisor_mm_s);
     if (l < -128 || l > 127 || r < -128 || r > 127) return DriveStatus::rejected;
     const std::int16_t packed = static_cast<std::int16_t>((static_cast<std::uint16_t>(static_cast<std::uint8_t>(l)) << 8) |
                                                           static_cast<std::uint8_t>(r));
-    send_int(command::kVel2, packed, now_us_);
+    send_int(command::kVel2, packed, now_us);
     // The keep-alive resends VEL/RVEL: make them the same motion.
     const double left = static_cast<double>(l) * params_.vel2_divisor_mm_s;
     const double right = static_cast<double>(r) * params_.vel2_divisor_mm_s;
     wanted_translation_ = sent_translation_ = static_cast<std::int16_t>(std::lround((left + right) / 2.0));
     wanted_rotation_ = sent_rotation_ =
         static_cast<std::int16_t>(std::lround((right - left) / 2.0 * params_.diff_conv_rad_s * 57.29577951308232));
-    last_motion_us_ = now_us_;
+    last_motion_us_ = now_us;
     return DriveStatus::ok;
   }
 
@@ -460,7 +465,6 @@ class P2osClient final : public Sonar, public Drive {
   std::uint64_t last_sip_us_ = 0;
   std::uint64_t last_sent_us_ = 0;
   std::uint64_t last_motion_us_ = 0;
-  std::uint64_t now_us_ = 0;
   std::uint64_t lost_since_us_ = 0;
   std::uint64_t last_stop_us_ = 0;
   std::uint64_t backoff_us_ = kFirstBackoffUs;

@@ -8,8 +8,9 @@
 #include <chrono>
 #include <cstdint>
 
-#include "core/nav/navigator.h"
 #include "core/app/firmware_loop.h"
+#include "core/nav/navigator.h"
+#include "hal/p2os/client.h"
 
 namespace safepath::posix {
 
@@ -29,7 +30,7 @@ class RobotFirmware {
  public:
   RobotFirmware(hal::SerialPort& port, const NavigatorConfig& config, const hal::p2os::RobotParams& robot = hal::p2os::kP2dx,
                 hal::p2os::RobotMatch match = hal::p2os::RobotMatch::same_subclass)
-      : loop_(port, robot, match) {
+      : client_(port, robot, match), loop_(client_) {
     check_ = loop_.configure(config);
   }
   ParamCheck params_check() const { return check_; }
@@ -45,16 +46,17 @@ class RobotFirmware {
     record.time_us = now_us;
     record.output = tick.output;
     record.pose = loop_.navigator().pose();
-    record.link = tick.link;
+    record.link = client_.link_state();
     record.compute_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
     return record;
   }
 
   const Navigator<W, H>& navigator() const { return loop_.navigator(); }
-  const hal::p2os::P2osClient& client() const { return loop_.client(); }
+  const hal::p2os::P2osClient& client() const { return client_; }
 
  private:
-  app::FirmwareLoop<W, H> loop_;
+  hal::p2os::P2osClient client_;
+  app::FirmwareLoop<Navigator<W, H>, hal::p2os::P2osClient, hal::p2os::P2osClient, hal::p2os::P2osClient> loop_;
   ParamCheck check_ = ParamCheck::ok;
 };
 

@@ -40,8 +40,8 @@ safepath::hal::p2os::P2osClient g_client(g_port, safepath::hal::p2os::kP2dx);
 }  // namespace
 
 int safepath_freestanding_client_check() {
-  g_client.connect(0);
-  g_client.tick(1000);
+  g_client.open(0);
+  g_client.service(1000);
   return static_cast<int>(g_client.link_state());
 }
 

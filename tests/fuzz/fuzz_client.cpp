@@ -45,10 +45,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   P2osClient client(link.a, kP2dx, (mode & 2) ? RobotMatch::any : RobotMatch::same_subclass);
   std::uint64_t now = 0;
   const int max_v = 250, max_w = 60;
-  client.connect(now);
+  client.open(now);
   link.a_to_b->clear();
   if (mode & 1) {  // a real handshake first, so the bytes reach the connected states
-    testing::answer_handshake(link, now, [&](std::uint64_t t) { client.tick(t); });
+    testing::answer_handshake(link, now, [&](std::uint64_t t) { client.service(t); });
     link.a_to_b->clear();
   }
   while (!in.empty()) {
@@ -63,14 +63,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const LinkState before = client.link_state();
     (void)client.set_velocity(v, w);
     now += (control & 0x80) ? 400000 : 100000;
-    client.tick(now);
+    client.service(now);
     check_sent(link, before, client.link_state(), max_v, max_w);
   }
   // Silence: 3 s without a byte always ends connected and recovering states.
   for (int k = 0; k < 30; ++k) {
     const LinkState before = client.link_state();
     now += 100000;
-    client.tick(now);
+    client.service(now);
     check_sent(link, before, client.link_state(), max_v, max_w);
   }
   SAFEPATH_FUZZ_CHECK(client.link_state() != LinkState::connected && client.link_state() != LinkState::recovering);

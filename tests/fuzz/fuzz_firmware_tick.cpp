@@ -6,6 +6,8 @@
 #include <deque>
 
 #include "core/app/firmware_loop.h"
+#include "core/nav/navigator.h"
+#include "hal/p2os/client.h"
 #include "port_posix/serial/memory_serial.h"
 #include "tests/fuzz/fuzz_input.h"
 #include "tests/support/scripted_robot.h"
@@ -16,7 +18,8 @@ using namespace safepath::hal::p2os;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   fuzz::FuzzInput in(data, size);
   posix::MemorySerialPair link;
-  app::FirmwareLoop<32, 32> loop(link.a);
+  P2osClient client(link.a, kP2dx);
+  app::FirmwareLoop<Navigator<32, 32>, P2osClient, P2osClient, P2osClient> loop(client);
   NavigatorConfig config;
   if (loop.configure(config) != ParamCheck::ok) __builtin_trap();
   loop.start(0, GridPose{0.55, 0.55, 0.0});

@@ -30,7 +30,7 @@ TEST_CASE("Client handshake: SYNC0, SYNC1, SYNC2, then OPEN with an argument, EN
           "[hal][p2os][client]") {
   posix::MemorySerialPair link;
   P2osClient client(link.a, kP2dx);
-  client.connect(0);
+  client.open(0);
   auto sent = sent_by_client(link);
   REQUIRE(sent.size() == 1);
   CHECK(sent[0].type == 0);
@@ -39,7 +39,7 @@ TEST_CASE("Client handshake: SYNC0, SYNC1, SYNC2, then OPEN with an argument, EN
     PacketWriter echo(step);
     if (step == 2) echo.c_string("robot").c_string("Pioneer").c_string("p2dx");
     robot_sends(link, echo);
-    client.tick(100000 * (step + 1));
+    client.service(100000 * (step + 1));
     sent = sent_by_client(link);
     REQUIRE(sent.size() == 1);
     if (step < 2) {
@@ -57,7 +57,7 @@ TEST_CASE("Client handshake: SYNC0, SYNC1, SYNC2, then OPEN with an argument, EN
   PacketWriter w(0);
   encode_sip(sip, w);
   robot_sends(link, w);
-  client.tick(500000);
+  client.service(500000);
   CHECK(client.link_state() == LinkState::connected);
   sent = sent_by_client(link);
   REQUIRE(sent.size() >= 2);
@@ -69,11 +69,11 @@ TEST_CASE("Client handshake: no reply within 1 s restarts at SYNC0, a SIP during
           "[hal][p2os][client]") {
   posix::MemorySerialPair link;
   P2osClient client(link.a, kP2dx);
-  client.connect(0);
+  client.open(0);
   sent_by_client(link);
-  client.tick(900000);
+  client.service(900000);
   CHECK(sent_by_client(link).empty());  // still waiting
-  client.tick(1100000);
+  client.service(1100000);
   auto sent = sent_by_client(link);
   REQUIRE(sent.size() == 1);
   CHECK(sent[0].type == 0);  // SYNC0 again
@@ -82,13 +82,13 @@ TEST_CASE("Client handshake: no reply within 1 s restarts at SYNC0, a SIP during
   PacketWriter w(0);
   encode_sip(sip, w);
   robot_sends(link, w);
-  client.tick(1200000);
+  client.service(1200000);
   sent = sent_by_client(link);
   REQUIRE(sent.size() == 1);
   CHECK(sent[0].type == command::kClose);
   std::int32_t arg = 0;
   CHECK(sent[0].int_argument(arg));  // CLOSE with an argument, never a bare SYNC2
-  client.tick(1500000);              // after the pause: the handshake starts over
+  client.service(1500000);              // after the pause: the handshake starts over
   sent = sent_by_client(link);
   REQUIRE(sent.size() == 1);
   CHECK(sent[0].type == 0);
@@ -99,8 +99,8 @@ namespace {
 
 // Runs the handshake against a scripted robot up to the first SIP.
 void connect_scripted(posix::MemorySerialPair& link, P2osClient& client, std::uint64_t& now) {
-  client.connect(now);
-  testing::answer_handshake(link, now, [&](std::uint64_t t) { client.tick(t); });
+  client.open(now);
+  testing::answer_handshake(link, now, [&](std::uint64_t t) { client.service(t); });
   sent_by_client(link);
 }
 
@@ -117,7 +117,7 @@ TEST_CASE("An odometry step faster than the robot can drive is discarded and sto
   const auto deliver = [&] {
     testing::robot_sends_sip(link, sip);
     now += 100000;
-    client.tick(now);
+    client.service(now);
   };
   // 100 mm per SIP: plausible, taken as motion.
   for (int k = 1; k <= 3; ++k) {
@@ -173,10 +173,10 @@ TEST_CASE("A closed port ends the link at once and the next handshake starts on 
   REQUIRE(client.link_state() == LinkState::connected);
   port.closed = true;
   now += 100000;
-  client.tick(now);
+  client.service(now);
   CHECK(client.link_state() == LinkState::link_lost);
   now += 100000;
-  client.tick(now);
+  client.service(now);
   CHECK(client.link_state() == LinkState::syncing);
   const auto sent = sent_by_client(link);
   REQUIRE(sent.size() >= 2);

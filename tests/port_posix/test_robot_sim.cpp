@@ -51,7 +51,7 @@ struct Rig {
       sim.advance(now_us);
       link.b_to_a->insert(link.b_to_a->end(), sim.outgoing().begin(), sim.outgoing().end());
       sim.outgoing().clear();
-      client.tick(now_us);
+      client.service(now_us);
     }
   }
   void run_for(std::uint64_t duration_us, std::uint64_t step_us = 10000) {
@@ -101,7 +101,7 @@ std::vector<TranscriptLine> read_transcript(const std::string& name) {
 
 TEST_CASE("The client connects to the simulator, enables motors and receives SIPs", "[posix][sim][p2os]") {
   Rig rig;
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1500000);
   REQUIRE(rig.client.link_state() == hal::p2os::LinkState::connected);
   CHECK(std::string(rig.client.robot_subclass()) == "p2dx");
@@ -116,7 +116,7 @@ TEST_CASE("The client connects to the simulator, enables motors and receives SIP
 
 TEST_CASE("Driving through the client moves the simulated robot, odometry follows it", "[posix][sim][p2os]") {
   Rig rig({3.0, 5.0, 0.5});
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1000000);
   REQUIRE(rig.client.set_velocity(200, 10) == hal::DriveStatus::ok);
   rig.run_for(5000000);
@@ -137,7 +137,7 @@ TEST_CASE("Driving through the client moves the simulated robot, odometry follow
 
 TEST_CASE("Simulator watchdog stops the robot after 2 s of silence, the client reports a lost link", "[posix][sim][p2os]") {
   Rig rig;
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1000000);
   (void)rig.client.set_velocity(100, 0);
   rig.run_for(1000000);
@@ -149,7 +149,7 @@ TEST_CASE("Simulator watchdog stops the robot after 2 s of silence, the client r
     rig.link.a_to_b->clear();
     rig.sim.advance(rig.now_us);
     rig.sim.outgoing().clear();
-    rig.client.tick(rig.now_us);
+    rig.client.service(rig.now_us);
     if (i == 60) CHECK(rig.client.link_state() == hal::p2os::LinkState::link_lost);
   }
   CHECK(rig.sim.watchdog_trips() == 1);
@@ -240,12 +240,12 @@ TEST_CASE("Replaying stock ARIA command streams: each step is answered as the no
 
 TEST_CASE("Client commands VEL2, E_STOP and SETO reach the simulated robot", "[posix][sim][p2os]") {
   Rig rig;
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1000000);
-  REQUIRE(rig.client.set_wheels(200, 200) == hal::DriveStatus::ok);  // VEL2: both wheels 200 mm/s
+  REQUIRE(rig.client.set_wheels(200, 200, rig.now_us) == hal::DriveStatus::ok);  // VEL2: both wheels 200 mm/s
   rig.run_for(2000000);
   CHECK(rig.sim.speed_mm_s() == Approx(200.0));
-  CHECK(rig.client.set_wheels(5000, 0) == hal::DriveStatus::rejected);  // beyond a signed byte of 20 mm/s
+  CHECK(rig.client.set_wheels(5000, 0, rig.now_us) == hal::DriveStatus::rejected);  // beyond a signed byte of 20 mm/s
   rig.client.emergency_stop(rig.now_us);
   rig.run_for(20000);
   CHECK(rig.sim.speed_mm_s() == 0.0);  // at once, without deceleration
@@ -279,7 +279,7 @@ TEST_CASE("One-way link loss: the client sends E_STOP within 0.5 s of the last S
           "and drives again only after a SIP shows the robot standing", "[posix][sim][p2os][link]") {
   namespace cmd = hal::p2os::command;
   Rig rig;
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1000000);
   REQUIRE(rig.client.link_state() == hal::p2os::LinkState::connected);
   (void)rig.client.set_velocity(250, 10);
@@ -302,7 +302,7 @@ TEST_CASE("One-way link loss: the client sends E_STOP within 0.5 s of the last S
     rig.sim.receive(in.data(), in.size(), rig.now_us);
     rig.sim.advance(rig.now_us);
     rig.sim.outgoing().clear();  // the cut
-    if (step % 10 == 0) rig.client.tick(rig.now_us);  // the firmware's 0.1 s tick
+    if (step % 10 == 0) rig.client.service(rig.now_us);  // the firmware's 0.1 s tick
     if (standing_us == 0 && rig.sim.speed_mm_s() == 0.0 && rig.sim.turn_rate_deg_s() == 0.0) standing_us = rig.now_us;
   }
   CHECK(rig.client.link_state() == hal::p2os::LinkState::link_lost);
@@ -325,7 +325,7 @@ TEST_CASE("One-way link loss: the client sends E_STOP within 0.5 s of the last S
 TEST_CASE("While SIPs show the robot still moving, the client keeps stopping it and does not reconnect the drive",
           "[posix][sim][p2os][link]") {
   Rig rig;
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1000000);
   (void)rig.client.set_velocity(250, 0);
   rig.run_for(3000000);
@@ -335,7 +335,7 @@ TEST_CASE("While SIPs show the robot still moving, the client keeps stopping it 
     rig.link.a_to_b->clear();
     rig.sim.advance(rig.now_us);
     rig.sim.outgoing().clear();
-    rig.client.tick(rig.now_us);
+    rig.client.service(rig.now_us);
   }
   REQUIRE(rig.client.link_state() == hal::p2os::LinkState::link_lost);
   CHECK(rig.sim.speed_mm_s() > 200.0);
@@ -359,7 +359,7 @@ TEST_CASE("While SIPs show the robot still moving, the client keeps stopping it 
 TEST_CASE("After 2 s without SIPs the client handshakes again, with E_STOP before each SYNC0", "[posix][sim][p2os][link]") {
   namespace cmd = hal::p2os::command;
   Rig rig;
-  rig.client.connect(0);
+  rig.client.open(0);
   rig.run_for(1000000);
   REQUIRE(rig.client.link_state() == hal::p2os::LinkState::connected);
   bool estop_then_sync0 = false;
@@ -368,7 +368,7 @@ TEST_CASE("After 2 s without SIPs the client handshakes again, with E_STOP befor
     rig.now_us += 10000;
     rig.sim.advance(rig.now_us);
     rig.sim.outgoing().clear();
-    rig.client.tick(rig.now_us);
+    rig.client.service(rig.now_us);
     for (const auto& p : client_packets(*rig.link.a_to_b)) {
       if (p.type == cmd::kPulse && !p.has_argument() && previous == cmd::kEStop) estop_then_sync0 = true;
       previous = p.type;
@@ -389,7 +389,7 @@ TEST_CASE("A robot whose SYNC2 subclass is not the client's is refused unless th
     SimConfig config;
     config.robot = &hal::p2os::kP2at;
     Rig rig({5.0, 5.0, 0.0}, config, accept_any ? hal::p2os::RobotMatch::any : hal::p2os::RobotMatch::same_subclass);
-    rig.client.connect(0);
+    rig.client.open(0);
     bool enabled = false;
     rig.run_for(2000000, [&](std::deque<std::uint8_t>& sent) {
       for (const auto& p : client_packets(sent)) enabled = enabled || p.type == cmd::kEnable;

@@ -143,7 +143,8 @@ std::string recorded_run() {
   posix::RobotSim sim(office.map, sim_config,
                       posix::TruePose{(start.x + 0.5) * res, office.map.height * res - (start.y + 0.5) * res, 0.0});
   posix::MemorySerialPair link;  // a: the firmware's end, b: the robot's
-  auto firmware = std::make_unique<firmware::FirmwareLoopFor<Memory>>(link.a);
+  auto robot = std::make_unique<firmware::FirmwareRobot>(link.a, hal::p2os::kP2dx);
+  auto firmware = std::make_unique<firmware::FirmwareLoopFor<Memory>>(*robot);
   if (firmware->configure(config) != ParamCheck::ok) std::exit(2);
   firmware->start(0, firmware::firmware_origin(config));
   firmware->set_goal(goal);

@@ -158,13 +158,13 @@ bool same_readings(const SonarReading* got, std::size_t count, const target::Rec
 }
 
 void check_client_decoding() {
-  g_client.connect(0);
+  g_client.open(0);
   std::uint64_t total = 0;
   for (std::size_t k = 0; k < kTickCount; ++k) {
     const target::RecordedTick& t = golden::kTicks[k];
     if (!g_client_port.feed(golden::kRobotBytes + t.robot_offset, t.robot_count)) fail("p2os", "replay queue full", k);
     instruction_counter_start();
-    g_client.tick(t.time_us);
+    g_client.service(t.time_us);
     SonarReading readings[32];
     std::size_t count = 0;
     (void)g_client.take_readings(readings, firmware::FirmwareLoop::NavigatorType::kMaxReadingsPerTick, count);
@@ -186,7 +186,8 @@ void check_client_decoding() {
 
 // ---- 3. the firmware tick ------------------------------------------------------
 target::ReplayPort g_port;
-firmware::FirmwareLoop g_firmware(g_port);
+firmware::FirmwareRobot g_robot(g_port, hal::p2os::kP2dx);
+firmware::FirmwareLoop g_firmware(g_robot);
 std::uint32_t g_tick_instructions[kTickCount];
 
 void check_firmware_ticks() {

@@ -26,7 +26,8 @@ void write_map_cells() {
   text[n] = '\0';
   safepath::board::semihost_write(text);
 }
-safepath::firmware::FirmwareLoop g_firmware(g_uart);
+safepath::firmware::FirmwareRobot g_robot(g_uart, safepath::hal::p2os::kP2dx);
+safepath::firmware::FirmwareLoop g_firmware(g_robot);
 
 }  // namespace
 
@@ -42,7 +43,7 @@ extern "C" int app_main() {
   for (std::uint64_t tick = 1; tick <= 20; ++tick) {
     (void)g_firmware.tick(tick * safepath::app::kTickPeriodUs);
   }
-  const bool waiting = g_firmware.client().link_state() != safepath::hal::p2os::LinkState::connected;
+  const bool waiting = g_robot.link_state() != safepath::hal::p2os::LinkState::connected;
   safepath::board::semihost_write(waiting ? "safepath-firmware: 20 ticks, no robot on the UART (as expected)\n"
                                           : "safepath-firmware: unexpected link\n");
   return waiting && g_uart.bytes_queued() > 0 ? 0 : 1;
