@@ -18,6 +18,7 @@ add_executable(safepath_tests
   port_posix/test_aria_motion_replay.cpp
   port_posix/test_closed_loop.cpp
   port_posix/test_campaign.cpp
+  core/nav/test_grid_pose.cpp
   core/nav/test_occupancy_grid.cpp
   core/nav/test_follower.cpp
   core/nav/test_sonar_health.cpp

@@ -22,7 +22,8 @@ struct GridPose {
 // Wraps an angle to [-pi, pi]. Every angle the robot computes is a heading
 // plus or minus at most one turn (|a| <= 3 pi): there one subtraction of
 // 2 pi is exact (Sterbenz: a and 2 pi are within a factor 2), so the result
-// is std::remainder(a, 2 pi) bit for bit, without the libm fmod that costs
+// is std::remainder(a, 2 pi) (bit for bit, but for the sign of a zero),
+// without the libm fmod that costs
 // a microcontroller 1.3 KB of flash and a loop per call. Larger angles lose
 // a rounded multiple of 2 pi (no longer exact, still in range).
 inline double wrap_angle(double a) {
