@@ -12,15 +12,15 @@ option(SAFEPATH_REQUIRE_TESTS "Fail configuration when Catch2 is missing" OFF)
 option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
 option(SAFEPATH_FUZZ "Build the libFuzzer harnesses (Clang; the fuzz preset)" OFF)
 
-# Host builds run where they are built (the CLI, the tests, the benchmarks),
-# so they use the build machine's instruction set: the sweep's four-lane
-# integer min/max need SSE4.1 and the map passes vectorise wider with AVX2.
-# For a binary to copy to other x86-64 machines use
-# -DSAFEPATH_HOST_ARCH=x86-64-v2 (SSE4.2), or empty for the plain baseline.
+# Host builds use the compiler's default instruction set, so a binary or a
+# library built here runs on any x86-64. For benchmarks build with the
+# machine's own (-DSAFEPATH_HOST_ARCH=native, the host-native preset): the
+# sweep's four-lane integer min/max need SSE4.1 and the map passes
+# vectorise wider with AVX2.
 # Results are bit-identical whatever the choice (-ffp-contract=off, fixed
 # lane order).
 if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-  set(SAFEPATH_HOST_ARCH "native" CACHE STRING "-march for host builds (empty: compiler default)")
+  set(SAFEPATH_HOST_ARCH "" CACHE STRING "-march for host builds (empty: compiler default; native for benchmarks)")
   if(SAFEPATH_HOST_ARCH)
     add_compile_options(-march=${SAFEPATH_HOST_ARCH})
   endif()
@@ -42,9 +42,12 @@ if(SAFEPATH_SANITIZE)
 endif()
 
 # core/ and hal/: header-only, freestanding C++17 (no heap, exceptions, RTTI, OS).
+# A consumer gets the include path and -ffp-contract=off (the same numbers
+# with any compiler), not our warning set: each of our targets adds
+# SAFEPATH_WARNINGS itself.
 add_library(safepath_core INTERFACE)
 target_include_directories(safepath_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_options(safepath_core INTERFACE ${SAFEPATH_WARNINGS} -ffp-contract=off)
+target_compile_options(safepath_core INTERFACE -ffp-contract=off)
 
 # Cortex-M builds (toolchain/cortex-*.cmake): the firmware image, the
 # on-target test image run under QEMU, and the budgets. Nothing of the
@@ -61,7 +64,7 @@ endif()
 # too, so a stray include fails here before it fails on a target.
 add_library(safepath_core_freestanding_check STATIC tests/core/freestanding_check.cpp)
 target_link_libraries(safepath_core_freestanding_check PRIVATE safepath_core)
-target_compile_options(safepath_core_freestanding_check PRIVATE -fno-exceptions -fno-rtti)
+target_compile_options(safepath_core_freestanding_check PRIVATE ${SAFEPATH_WARNINGS} -fno-exceptions -fno-rtti)
 
 add_subdirectory(port_posix)
 
@@ -71,14 +74,20 @@ if(SAFEPATH_FUZZ)
 endif()
 
 if(SAFEPATH_BUILD_TESTS)
-  find_package(Catch2 2 QUIET)
+  # Catch2 v3 where the distribution has it, else v2 (Debian 12):
+  # tests/support/catch.h includes whichever was found.
+  find_package(Catch2 3 QUIET)
+  if(NOT Catch2_FOUND)
+    find_package(Catch2 2 QUIET)
+  endif()
   if(Catch2_FOUND)
+    message(STATUS "Catch2 ${Catch2_VERSION}")
     include(CTest)
     include(Catch)
     add_subdirectory(tests)
   elseif(SAFEPATH_REQUIRE_TESTS)
-    message(FATAL_ERROR "Catch2 v2 not found: install Debian's catch2 (cmake -P tests/run_tests.cmake does)")
+    message(FATAL_ERROR "Catch2 (v2 or v3) not found: install Debian's catch2 (cmake -P tests/run_tests.cmake does)")
   else()
-    message(WARNING "Catch2 v2 not found: tests are not built (cmake -P tests/run_tests.cmake installs it)")
+    message(WARNING "Catch2 (v2 or v3) not found: tests are not built (cmake -P tests/run_tests.cmake installs it)")
   endif()
 endif()

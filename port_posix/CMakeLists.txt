@@ -1,5 +1,10 @@
 # The POSIX port: map files, outputs, baselines and the `safepath` CLI.
+# The office world is compiled in (worlds/bundled_world.h); configure_file
+# re-runs when office.map changes.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/office.map SAFEPATH_OFFICE_MAP_TEXT)
+configure_file(worlds/bundled_world.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bundled_world.cpp @ONLY)
 add_library(safepath_posix STATIC
+  ${CMAKE_CURRENT_BINARY_DIR}/bundled_world.cpp
   maps/grid_map.cpp
   maps/map_generators.cpp
   output/png.cpp
@@ -30,7 +35,6 @@ target_include_directories(safepath_posix PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(safepath_posix PUBLIC safepath_core util Threads::Threads)
 target_compile_options(safepath_posix PRIVATE ${SAFEPATH_WARNINGS})
-target_compile_definitions(safepath_posix PRIVATE SAFEPATH_WORLDS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/worlds")
 
 add_executable(safepath cli/main.cpp)
 target_link_libraries(safepath PRIVATE safepath_posix)

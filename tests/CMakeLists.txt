@@ -31,7 +31,11 @@ target_link_libraries(safepath_tests PRIVATE safepath_posix Catch2::Catch2WithMa
 target_compile_options(safepath_tests PRIVATE ${SAFEPATH_WARNINGS})
 # --warn NoTests: a test name CTest mangles (a ";" splits it) must fail, not
 # pass by running nothing.
-catch_discover_tests(safepath_tests EXTRA_ARGS --warn NoTests)
+catch_discover_tests(safepath_tests TEST_SPEC "~[realtime]" EXTRA_ARGS --warn NoTests)
+# The real-time loop measures its own period: alone, so a parallel test
+# does not take its core (34 ms of jitter were seen under ctest -j2).
+add_test(NAME realtime_loop COMMAND safepath_tests "[realtime]" --warn NoTests)
+set_tests_properties(realtime_loop PROPERTIES RUN_SERIAL TRUE TIMEOUT 120)
 
 # Global operator new / malloc are replaced here, so this test has its own binary.
 add_executable(safepath_allocation_tests core/test_allocation.cpp)
@@ -103,6 +107,7 @@ add_test(NAME cli.outputs COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/check_outpu
 # Golden data of the on-target tests (tests/target/), recorded on the host.
 add_executable(safepath_record_target_data target/record_target_data.cpp)
 target_link_libraries(safepath_record_target_data PRIVATE safepath_posix)
+target_compile_options(safepath_record_target_data PRIVATE ${SAFEPATH_WARNINGS})
 target_compile_definitions(safepath_record_target_data PRIVATE SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
 add_custom_target(record-target-data
   COMMAND safepath_record_target_data ${CMAKE_CURRENT_SOURCE_DIR}/target/data

@@ -11,6 +11,7 @@
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
+#include "port_posix/worlds/bundled_world.h"
 
 namespace safepath::posix {
 namespace {
@@ -72,7 +73,7 @@ CampaignSuite campaign_suite(const std::string& office_map_path, std::uint32_t s
   CampaignSuite suite;
   std::vector<std::vector<CampaignPair>> by_family;
   MapLoadOptions load;
-  const MapLoadResult office = load_map_file(office_map_path, load);
+  const MapLoadResult office = load_map_or_office(office_map_path, load);
   if (office.ok) {
     suite.worlds.push_back(CampaignWorld{"office", "office", office.map});
     by_family.push_back(draw_pairs(suite.worlds.back(), 0, 6, suite_seed));

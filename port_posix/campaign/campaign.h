@@ -37,6 +37,7 @@ struct CampaignSuite {
 // wall, at least 5 m apart, joined for a 0.4 m radius in the true world.
 // suite_seed 1 is the fixed suite; other values draw other generated worlds
 // and other pairs by the same rule (a holdout, for independent checks).
+// office_map_path empty: the bundled office (port_posix/worlds/bundled_world.h).
 CampaignSuite campaign_suite(const std::string& office_map_path, std::uint32_t suite_seed = 1);
 
 struct CampaignRun {

@@ -10,6 +10,7 @@
 #include "port_posix/explore/exploration.h"
 #include "port_posix/maps/map_generators.h"
 #include "port_posix/output/json_writer.h"
+#include "port_posix/worlds/bundled_world.h"
 
 namespace safepath::posix {
 namespace {
@@ -92,7 +93,7 @@ World make_world(const std::string& name, GridMap map) {
 int run_bench_explore(bool json, bool include_large) {
   std::vector<World> worlds;
   {
-    const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
+    const MapLoadResult office = load_map_or_office("", MapLoadOptions{});
     if (office.ok) worlds.push_back(World{"office100", office.map, {5, 5}, {94, 94}});
   }
   worlds.push_back(make_world("clutter100", random_rectangles_map(100, 100, 45, 9, 3)));

@@ -10,6 +10,7 @@
 #include "port_posix/cli/plan_options.h"
 #include "port_posix/firmware/experiment.h"
 #include "port_posix/output/json_writer.h"
+#include "port_posix/worlds/bundled_world.h"
 
 namespace safepath::posix {
 namespace {
@@ -117,11 +118,10 @@ int run_demo_command(int argc, char** argv) {
     }
   }
   if (!args.error().empty()) return usage_error(args.error());
-  if (query.map_path.empty()) query.map_path = SAFEPATH_WORLDS_DIR "/office.map";
   if (!query.have_start) query.start = {5, 5};
   if (!query.have_goal) query.goal = {88, 78};
   map_options.max_width = map_options.max_height = 512;
-  const MapLoadResult loaded = load_map_file(query.map_path, map_options);
+  const MapLoadResult loaded = load_map_or_office(query.map_path, map_options);
   if (!loaded.ok) {
     std::fprintf(stderr, "safepath demo: %s\n", loaded.error.c_str());
     return kExitUsage;
@@ -177,7 +177,7 @@ int run_demo_command(int argc, char** argv) {
     j.end_object();
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("safepath demo on %s (%dx%d cells of %.2f m), %s\n", query.map_path.c_str(), world.width, world.height,
+    std::printf("safepath demo on %s (%dx%d cells of %.2f m), %s\n", query.map_path.empty() ? kBundledOfficeName : query.map_path.c_str(), world.width, world.height,
                 options.resolution_m, options.realtime ? "real time" : "lockstep");
     for (std::size_t k = 0; k < report.legs.size(); ++k) {
       const auto& leg = report.legs[k];

@@ -12,6 +12,7 @@
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/contact_json.h"
 #include "port_posix/output/json_writer.h"
+#include "port_posix/worlds/bundled_world.h"
 
 namespace safepath::posix {
 namespace {
@@ -118,10 +119,10 @@ int run_eval_command(int argc, char** argv) {
   }
   if (!args.error().empty()) return usage_error(args.error());
 
-  const CampaignSuite suite = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map", suite_seed);
+  const CampaignSuite suite = campaign_suite("", suite_seed);
   if (suite.pairs.empty()) {
-    std::fprintf(stderr, "safepath eval: the campaign suite has no start/goal pairs (is %s readable?)\n",
-                 SAFEPATH_WORLDS_DIR "/office.map");
+    std::fprintf(stderr, "safepath eval: the campaign suite has no start/goal pairs (%s did not load)\n",
+                 kBundledOfficeName);
     return kExitUsage;
   }
   if (!save_worlds_dir.empty()) {

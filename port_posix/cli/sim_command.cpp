@@ -17,6 +17,7 @@
 #include "port_posix/p2sim/robot_sim.h"
 #include "port_posix/serial/fd_serial.h"
 #include "port_posix/serial/posix_clock.h"
+#include "port_posix/worlds/bundled_world.h"
 
 namespace safepath::posix {
 namespace {
@@ -190,10 +191,9 @@ int run_sim_command(int argc, char** argv) {
   if (colon == std::string::npos || !parse_unsigned(listen.substr(colon + 1), tcp_port) || tcp_port > 65535) {
     return usage_error("--listen needs HOST:PORT");
   }
-  if (query.map_path.empty()) query.map_path = SAFEPATH_WORLDS_DIR "/office.map";
   if (!query.have_start) query.start = {5, 5};
   map_options.max_width = map_options.max_height = 4096;
-  const MapLoadResult loaded = load_map_file(query.map_path, map_options);
+  const MapLoadResult loaded = load_map_or_office(query.map_path, map_options);
   if (!loaded.ok) {
     std::fprintf(stderr, "safepath sim: %s\n", loaded.error.c_str());
     return kExitUsage;

@@ -1,6 +1,6 @@
 // Planning must not touch the heap: global operator new (and, outside the
 // sanitizer build, malloc) are replaced by counting versions.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <atomic>
 #include <cstdlib>

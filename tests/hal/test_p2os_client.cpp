@@ -1,5 +1,5 @@
 // The client's side of the handshake against a scripted robot.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <vector>
 

@@ -1,5 +1,5 @@
 // P2OS framing against byte vectors a stock ARIA client sent and accepted (README, "The P2OS link").
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <vector>

@@ -2,7 +2,7 @@
 // reconnects), replayed into the simulator at their own times: the robot
 // must react as a Pioneer does (turn to the heading, drive the distance)
 // and every connection must get its first SIP within 0.5 s of its OPEN.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <fstream>

@@ -1,5 +1,5 @@
 // The closed-loop campaign's suite and summary (safepath eval).
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <set>

@@ -1,7 +1,7 @@
 // The whole robot in closed loop: firmware (P2OS client, HIMM, HNN planner,
 // follower) driving the simulated Pioneer through a real pty, in lockstep,
 // on several worlds: out to the goal and back, without touching anything.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include "port_posix/firmware/experiment.h"
 #include "port_posix/maps/grid_map.h"

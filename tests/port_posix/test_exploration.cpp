@@ -1,7 +1,7 @@
 // On-line planning in unknown worlds: the HNN never meets a local maximum in
 // any decision, reaches every reachable goal, reports unreachable ones, and
 // never collides; D* Lite, the baseline, agrees with Dijkstra.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <random>

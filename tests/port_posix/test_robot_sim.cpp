@@ -1,6 +1,6 @@
 // The simulated Pioneer against the portable client, and against the
 // command streams a stock ARIA client really sent.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <deque>

@@ -3,7 +3,7 @@
 // objects behind hal::RobotLink, hal::Sonar and hal::Drive, called through
 // the interfaces (the loop's default template arguments). It proves the
 // seam: nothing in the loop needs P2OS.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <algorithm>
 #include <cmath>

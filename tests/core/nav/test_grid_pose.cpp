@@ -1,5 +1,5 @@
 // Angles and frames of the map pose.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <cstdint>

@@ -2,7 +2,7 @@
 // at once but grows by at most free_growth_mm per reading, so a single
 // no-echo reading cannot release full speed; and driving consumes it until
 // the next reading.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include "core/nav/navigator.h"
 

@@ -1,7 +1,7 @@
 // The proximity guard: remembered echoes limit the forward speed so the
 // robot can stop before its disc reaches them, along the arc it drives;
 // rotation and motion away from an echo stay free.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <random>

@@ -1,5 +1,5 @@
 // A stuck sonar disc is found and ignored; a good one never is.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <random>
 

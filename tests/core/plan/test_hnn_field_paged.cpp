@@ -2,7 +2,7 @@
 // bits across decisions and map edits; a stale page read as trusted would
 // be off by 2^192. These tests compare a long-lived planner, after every
 // burst of edits, with a fresh one on the same map.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,6 @@
 // ks = 0, converged: steepest ascent on the HNN field against the published
 // optimal octile lengths of Moving AI Lab scenarios.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <algorithm>
 #include <fstream>

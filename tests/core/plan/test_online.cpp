@@ -1,7 +1,7 @@
 // On-line replanning (paper, Section V step 7): obstacles appear and vanish
 // between decisions, the planner re-plans with a small sweep budget, and
 // steepest ascent must never meet a local maximum in any cycle.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <cmath>
 #include <memory>

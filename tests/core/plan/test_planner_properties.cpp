@@ -1,5 +1,5 @@
 // Property tests on hundreds of generated maps against independent oracles.
-#include <catch2/catch.hpp>
+#include "tests/support/catch.h"
 
 #include <algorithm>
 #include <cmath>
