@@ -16,6 +16,7 @@ class Clock {
   virtual std::uint64_t now_us() = 0;
   // Returns at (or, if late, right after) the absolute deadline.
   virtual void wait_until_us(std::uint64_t deadline_us) = 0;
+
  protected:
   // Not virtual: implementations are never deleted through the interface,
   // and a virtual destructor would make every image link operator delete.

@@ -26,6 +26,7 @@ class Drive {
   [[nodiscard]] virtual DriveStatus set_velocity(std::int16_t translation_mm_s, std::int16_t rotation_deg_s) = 0;
   [[nodiscard]] virtual DriveStatus stop() = 0;
   virtual DriveState state() const = 0;
+
  protected:
   // Not virtual: implementations are never deleted through the interface,
   // and a virtual destructor would make every image link operator delete.

@@ -28,6 +28,7 @@ class SerialPort {
   [[nodiscard]] virtual SerialResult read(std::uint8_t* buffer, std::size_t capacity) = 0;
   // Queues up to `size` bytes; never blocks.
   [[nodiscard]] virtual SerialResult write(const std::uint8_t* data, std::size_t size) = 0;
+
  protected:
   // Not virtual: implementations are never deleted through the interface,
   // and a virtual destructor would make every image link operator delete.

@@ -27,6 +27,7 @@ class Sonar {
   [[nodiscard]] virtual SonarStatus take_readings(SonarReading* out, std::size_t capacity, std::size_t& count) = 0;
   virtual std::size_t disc_count() const = 0;
   virtual SonarMount mount(std::size_t disc) const = 0;
+
  protected:
   // Not virtual: implementations are never deleted through the interface,
   // and a virtual destructor would make every image link operator delete.

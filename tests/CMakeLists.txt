@@ -116,6 +116,13 @@ add_test(NAME target_data_current
   COMMAND ${CMAKE_COMMAND} -DRECORDER=$<TARGET_FILE:safepath_record_target_data> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/target_data
           -DCOMMITTED=${CMAKE_CURRENT_SOURCE_DIR}/target/data -P ${CMAKE_CURRENT_SOURCE_DIR}/target/check_target_data.cmake)
 
+# Formatting (.clang-format), required where the test command installs clang-format.
+find_program(SAFEPATH_CLANG_FORMAT NAMES clang-format clang-format-14)
+add_test(NAME source_format
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCLANG_FORMAT=${SAFEPATH_CLANG_FORMAT}
+                 -DREQUIRE=${SAFEPATH_REQUIRE_TESTS} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+set_tests_properties(source_format PROPERTIES SKIP_RETURN_CODE 77)
+
 # The freestanding rule, checked on the host before a target build meets it.
 add_test(NAME core_includes_freestanding
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DCXX=${CMAKE_CXX_COMPILER} -P

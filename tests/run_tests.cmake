@@ -1,5 +1,5 @@
 # Builds and runs every test on a fresh Debian 12 machine with only g++ and
-# cmake: installs Debian's catch2 when it is missing, then configures, builds
+# cmake: installs Debian's catch2 and clang-format when missing, then configures, builds
 # and tests the `host` preset and the `host-asan` (ASan + UBSan) preset;
 # then installs clang and its libFuzzer runtime when missing and runs the
 # whole host suite built by Clang (`host-clang`) and each libFuzzer harness
@@ -66,7 +66,8 @@ function(ensure_debian_packages)
   endif()
 endfunction()
 
-ensure_debian_packages(catch2)
+# catch2: the test framework; clang-format: the source_format test.
+ensure_debian_packages(catch2 clang-format)
 foreach(preset host host-asan)
   message(STATUS "==== preset ${preset}")
   run(${CMAKE_COMMAND} --preset ${preset} -DSAFEPATH_REQUIRE_TESTS=ON)

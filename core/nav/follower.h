@@ -14,16 +14,16 @@ namespace safepath {
 
 struct FollowerConfig {
   double max_speed_mm_s = 250.0;
-  double free_distance_gain_per_s = 0.5;   // mm/s per mm of free distance beyond the margin
-  double stop_margin_mm = 250.0;           // no forward motion with less free space than this
-  double turn_in_place_rad = 0.7;          // about 40 degrees
-  double turn_gain_per_s = 1.5;            // rotation rate per radian of heading error
+  double free_distance_gain_per_s = 0.5;  // mm/s per mm of free distance beyond the margin
+  double stop_margin_mm = 250.0;          // no forward motion with less free space than this
+  double turn_in_place_rad = 0.7;         // about 40 degrees
+  double turn_gain_per_s = 1.5;           // rotation rate per radian of heading error
   double max_turn_deg_s = 60.0;
   double goal_tolerance_m = 0.15;
   // A goal closer to a wall than the robot can get (the stop margin holds it
   // back) counts as reached within this distance.
   double blocked_goal_tolerance_m = 0.3;
-  double goal_slowdown_gain_per_s = 1.0;   // near the goal: v <= gain * distance
+  double goal_slowdown_gain_per_s = 1.0;  // near the goal: v <= gain * distance
 };
 
 struct FollowerCommand {
@@ -43,7 +43,7 @@ inline FollowerCommand follow(const GridPose& pose, double target_x_m, double ta
     return out;
   }
   const double bearing = std::atan2(target_y_m - pose.y_m, target_x_m - pose.x_m);
-  const double error = wrap_angle(bearing - pose.heading_rad);  // > 0: target towards +y (to the robot's right)
+  const double error = wrap_angle(bearing - pose.heading_rad);        // > 0: target towards +y (to the robot's right)
   double turn_deg_s = -c.turn_gain_per_s * error * 180.0 / kPiValue;  // CCW positive turns towards -y
   if (turn_deg_s > c.max_turn_deg_s) turn_deg_s = c.max_turn_deg_s;
   if (turn_deg_s < -c.max_turn_deg_s) turn_deg_s = -c.max_turn_deg_s;

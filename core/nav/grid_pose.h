@@ -51,7 +51,8 @@ inline GridPose from_odometry(const GridPose& origin, double x_mm, double y_mm, 
 }
 
 inline Cell cell_of(double x_m, double y_m, double resolution_m) {
-  return Cell{static_cast<std::int32_t>(std::floor(x_m / resolution_m)), static_cast<std::int32_t>(std::floor(y_m / resolution_m))};
+  return Cell{static_cast<std::int32_t>(std::floor(x_m / resolution_m)),
+              static_cast<std::int32_t>(std::floor(y_m / resolution_m))};
 }
 
 }  // namespace safepath

@@ -13,10 +13,10 @@
 #include "core/nav/follower.h"
 #include "core/nav/grid_pose.h"
 #include "core/nav/occupancy_grid.h"
-#include "core/plan/planner.h"
 #include "core/nav/proximity_guard.h"
 #include "core/nav/robot_data.h"
 #include "core/nav/sonar_health.h"
+#include "core/plan/planner.h"
 
 namespace safepath {
 
@@ -24,22 +24,28 @@ enum class NavigatorState : unsigned char { idle, navigating, arrived, no_path, 
 
 constexpr const char* to_string(NavigatorState s) {
   switch (s) {
-    case NavigatorState::idle: return "idle";
-    case NavigatorState::navigating: return "navigating";
-    case NavigatorState::arrived: return "arrived";
-    case NavigatorState::no_path: return "no_path";
-    case NavigatorState::link_lost: return "link_lost";
-    case NavigatorState::fault: return "fault";
+    case NavigatorState::idle:
+      return "idle";
+    case NavigatorState::navigating:
+      return "navigating";
+    case NavigatorState::arrived:
+      return "arrived";
+    case NavigatorState::no_path:
+      return "no_path";
+    case NavigatorState::link_lost:
+      return "link_lost";
+    case NavigatorState::fault:
+      return "fault";
   }
   return "unknown";
 }
 
 struct NavigatorConfig {
-  double resolution_m = 0.1;        // 10 m x 10 m as 100 x 100 cells (the paper)
-  double robot_radius_mm = 250.0;   // grown into C-space
-  double sonar_limit_mm = 1500.0;   // the paper's effective sonar range
-  double lookahead_cells = 4.0;     // the follower aims this far along the path
-  double beam_flank_rad = 0.26;     // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
+  double resolution_m = 0.1;          // 10 m x 10 m as 100 x 100 cells (the paper)
+  double robot_radius_mm = 250.0;     // grown into C-space
+  double sonar_limit_mm = 1500.0;     // the paper's effective sonar range
+  double lookahead_cells = 4.0;       // the follower aims this far along the path
+  double beam_flank_rad = 0.26;       // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
   double clearance_margin_mm = 50.0;  // added to the robot radius for C-space
   double free_growth_mm = 150.0;      // a disc's free distance grows at most this per reading
   // No path: turn in place this long to let the sonars re-examine the
@@ -64,7 +70,7 @@ struct NavigatorConfig {
   FollowerConfig follower{};
   ProximityGuardConfig guard{};
   SonarHealthConfig sonar_health{};
-  HnnParams hnn{};                  // robot_radius_cells is set from robot_radius_mm
+  HnnParams hnn{};  // robot_radius_cells is set from robot_radius_mm
   // 2 sweeps per decision over the cells up to 4 BFS classes beyond the
   // robot's (planner.h, "Bounded sweeps": the full CDTGSIM's path whenever
   // that path does not leave the robot's classes; cheaper as the robot
@@ -156,7 +162,8 @@ class Navigator {
     // first; a clock that steps back counts nothing; 32 bits hold 71 minutes,
     // a longer gap counts as that).
     const std::uint64_t since_last_us = (have_ticked_ && in.now_us > now_us_) ? in.now_us - now_us_ : 0;
-    const std::uint32_t elapsed_us = since_last_us < kMaxElapsedUs ? static_cast<std::uint32_t>(since_last_us) : kMaxElapsedUs;
+    const std::uint32_t elapsed_us =
+        since_last_us < kMaxElapsedUs ? static_cast<std::uint32_t>(since_last_us) : kMaxElapsedUs;
     have_ticked_ = true;
     now_us_ = in.now_us;
     if (!in.link_up) {
@@ -227,8 +234,8 @@ class Navigator {
       const SonarReading& r = in.readings[k];
       if (!r.valid || r.disc >= in.mount_count || r.disc >= kMaxDiscs) continue;
       const SonarMount& m = in.mounts[r.disc];
-      sonar_health_.observe(r.disc, r.range_mm, r.range_mm >= config_.sonar_health.no_echo_mm, in.now_us, pose_.x_m, pose_.y_m,
-                            pose_.heading_rad);
+      sonar_health_.observe(r.disc, r.range_mm, r.range_mm >= config_.sonar_health.no_echo_mm, in.now_us, pose_.x_m,
+                            pose_.y_m, pose_.heading_rad);
       if (sonar_health_.dead(r.disc)) {
         last_range_mm_[r.disc] = 5000.0;  // nothing known ahead from it
         continue;
@@ -242,7 +249,8 @@ class Navigator {
       const double sy = pose_.y_m + (m.x_mm * fy + m.y_mm * ly) * 1e-3;
       // The axis: the heading turned by minus the mount's angle.
       const RayDirection axis = forward.turned(mount_cos_[r.disc], -mount_sin_[r.disc]);
-      if (r.range_mm < config_.sonar_health.no_echo_mm) guard_.add_echo(sx, sy, axis.dx, axis.dy, r.range_mm, in.now_us);
+      if (r.range_mm < config_.sonar_health.no_echo_mm)
+        guard_.add_echo(sx, sy, axis.dx, axis.dy, r.range_mm, in.now_us);
       const double range_cells = r.range_mm * 1e-3 / res;
       const double limit_cells = config_.sonar_limit_mm * 1e-3 / res;
       himm_.update(sx / res, sy / res, axis, range_cells, limit_cells, on_change);
@@ -356,7 +364,8 @@ class Navigator {
       return;
     }
     // The guard may only lower the speed (it never turns).
-    const double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
+    const double allowed =
+        guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
     held_us_ = (cmd.translation_mm_s > 0 && out.translation_mm_s == 0) ? saturating_add(held_us_, elapsed_us) : 0;
     out.rotation_deg_s = cmd.rotation_deg_s;
@@ -403,7 +412,8 @@ class Navigator {
     const float step_x = dx / static_cast<float>(steps), step_y = dy / static_cast<float>(steps);
     for (int k = 1; k <= steps; ++k) {
       const float px = x0 + step_x * static_cast<float>(k), py = y0 + step_y * static_cast<float>(k);
-      const Cell c{static_cast<std::int32_t>(px < 0.0f ? -1 : static_cast<int>(px)), static_cast<std::int32_t>(py < 0.0f ? -1 : static_cast<int>(py))};
+      const Cell c{static_cast<std::int32_t>(px < 0.0f ? -1 : static_cast<int>(px)),
+                   static_cast<std::int32_t>(py < 0.0f ? -1 : static_cast<int>(py))};
       if (c.x == here.x && c.y == here.y) continue;
       if (planner_.blocked(c)) return false;
     }
@@ -440,7 +450,9 @@ class Navigator {
   NavigatorState state_ = NavigatorState::idle;
   bool have_ticked_ = false;
   static constexpr std::uint32_t kMaxElapsedUs = 0xFFFFFFFFu;
-  static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) { return b > kMaxElapsedUs - a ? kMaxElapsedUs : a + b; }
+  static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) {
+    return b > kMaxElapsedUs - a ? kMaxElapsedUs : a + b;
+  }
   std::uint32_t failed_us_ = 0;  // how long the search for a path has failed
   std::uint32_t held_us_ = 0;    // how long the guard has stopped the robot on its path
   // Forgetting rounds for this goal: each doubles the radius.

@@ -31,15 +31,15 @@
 namespace safepath {
 
 struct ProximityGuardConfig {
-  double guard_margin_mm = 20.0;        // added to the robot radius: the closest the disc may come to an echo
-  std::uint64_t keep_us = 4000000;      // how long an echo is remembered
-  double max_echo_range_mm = 1500.0;    // farther echoes are not kept (they cannot matter within the horizon)
-  double beam_core_rad = 0.13;          // the side points, half-way to the 15-degree flank
-  double latency_s = 0.25;              // command to wheels: one tick, the link and the SIP cycle
-  double deceleration_mm_s2 = 300.0;    // P2OS default TRANSDECEL
-  double horizon_m = 0.5;               // along the arc: twice the latency travel and braking distance at 250 mm/s
-  double step_m = 0.025;                // arc sampling step
-  double map_margin_mm = 0.0;           // added to the robot radius against the map's obstacle cells
+  double guard_margin_mm = 20.0;      // added to the robot radius: the closest the disc may come to an echo
+  std::uint64_t keep_us = 4000000;    // how long an echo is remembered
+  double max_echo_range_mm = 1500.0;  // farther echoes are not kept (they cannot matter within the horizon)
+  double beam_core_rad = 0.13;        // the side points, half-way to the 15-degree flank
+  double latency_s = 0.25;            // command to wheels: one tick, the link and the SIP cycle
+  double deceleration_mm_s2 = 300.0;  // P2OS default TRANSDECEL
+  double horizon_m = 0.5;             // along the arc: twice the latency travel and braking distance at 250 mm/s
+  double step_m = 0.025;              // arc sampling step
+  double map_margin_mm = 0.0;         // added to the robot radius against the map's obstacle cells
 };
 
 // No map: the guard checks remembered echoes only.
@@ -52,9 +52,9 @@ template <std::size_t N>
 class ProximityGuard {
  public:
   static constexpr std::size_t kCapacity = N;
-  static constexpr int kMaxSteps = 64;  // bounds the arc walk whatever the configuration
+  static constexpr int kMaxSteps = 64;    // bounds the arc walk whatever the configuration
   static constexpr int kMaxMapSpan = 64;  // cells per side of a map scan (0.5 m at 0.008 m cells), around its centre
-  static constexpr float kMapSlack = 0.9999f;  // float rounding on a straight slide is no approach
+  static constexpr float kMapSlack = 0.9999f;          // float rounding on a straight slide is no approach
   static constexpr float kSameEchoM2 = 0.03f * 0.03f;  // axis points this close are one echo
 
   void configure(const ProximityGuardConfig& c, double robot_radius_mm) {
@@ -72,7 +72,8 @@ class ProximityGuard {
   std::size_t size() const { return count_; }
 
   // One echo: the sensor's position, the beam axis (unit vector) and range.
-  void add_echo(double sensor_x_m, double sensor_y_m, double axis_dx, double axis_dy, double range_mm, std::uint64_t now_us) {
+  void add_echo(double sensor_x_m, double sensor_y_m, double axis_dx, double axis_dy, double range_mm,
+                std::uint64_t now_us) {
     if (range_mm > config_.max_echo_range_mm) return;
     const double r = range_mm * 1e-3;
     // An echo where a remembered one already is (a wall seen again from
@@ -133,8 +134,8 @@ class ProximityGuard {
   template <typename Map = NoGuardMap>
   double free_travel_m(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us,
                        double needed_m = 1e9, const Map* map = nullptr, double cell_m = 0.1) const {
-    const float reach = static_cast<float>((needed_m < config_.horizon_m ? needed_m : config_.horizon_m) + config_.step_m +
-                                           guard_radius_m_);
+    const float reach = static_cast<float>((needed_m < config_.horizon_m ? needed_m : config_.horizon_m) +
+                                           config_.step_m + guard_radius_m_);
     const float rx = static_cast<float>(pose.x_m), ry = static_cast<float>(pose.y_m);
     // The points that can matter: remembered, recent and within reach.
     float px[3 * N];
@@ -160,7 +161,8 @@ class ProximityGuard {
     // never lose it.
     const float map_r = static_cast<float>(map_radius_m_);
     const float map_r2 = map_r * map_r;
-    const float heading_x = static_cast<float>(std::cos(pose.heading_rad)), heading_y = static_cast<float>(std::sin(pose.heading_rad));
+    const float heading_x = static_cast<float>(std::cos(pose.heading_rad)),
+                heading_y = static_cast<float>(std::sin(pose.heading_rad));
     const MapSides<Map> sides{map, static_cast<float>(cell_m > 1e-3 ? cell_m : 1e-3), rx, ry, heading_x, heading_y};
     const float map_reach = reach - static_cast<float>(guard_radius_m_) + map_r;
     // One scan: the nearest cell within reach is also the nearest within the radius.
@@ -176,7 +178,8 @@ class ProximityGuard {
     const double walked_m = needed_m < config_.horizon_m ? needed_m : config_.horizon_m;
     int steps = static_cast<int>(std::ceil(walked_m / step));
     if (steps > kMaxSteps) steps = kMaxSteps;
-    const float turn_cos = static_cast<float>(std::cos(kappa * step)), turn_sin = static_cast<float>(std::sin(kappa * step));
+    const float turn_cos = static_cast<float>(std::cos(kappa * step)),
+                turn_sin = static_cast<float>(std::sin(kappa * step));
     const float half_step = static_cast<float>(step * 0.5);
     float hx = heading_x, hy = heading_y;
     float x = static_cast<float>(pose.x_m), y = static_cast<float>(pose.y_m);
@@ -232,7 +235,8 @@ class ProximityGuard {
     float from_x, from_y, heading_x, heading_y;
 
     bool beside(int x, int y) const {
-      const float vx = (static_cast<float>(x) + 0.5f) * cell - from_x, vy = (static_cast<float>(y) + 0.5f) * cell - from_y;
+      const float vx = (static_cast<float>(x) + 0.5f) * cell - from_x,
+                  vy = (static_cast<float>(y) + 0.5f) * cell - from_y;
       const float along = vx * heading_x + vy * heading_y;
       return along < 0.0f || along * along < 0.5f * (vx * vx + vy * vy);
     }
@@ -244,8 +248,10 @@ class ProximityGuard {
       // A finer grid than the span allows is scanned within half the span
       // of the centre's cell, so the cells nearest the disc are always seen.
       const float reach_cells = r / cell < 0.5f * kMaxMapSpan ? r / cell : 0.5f * kMaxMapSpan;
-      const int x0 = static_cast<int>(std::floor(px / cell - reach_cells)), x1 = static_cast<int>(std::floor(px / cell + reach_cells));
-      const int y0 = static_cast<int>(std::floor(py / cell - reach_cells)), y1 = static_cast<int>(std::floor(py / cell + reach_cells));
+      const int x0 = static_cast<int>(std::floor(px / cell - reach_cells)),
+                x1 = static_cast<int>(std::floor(px / cell + reach_cells));
+      const int y0 = static_cast<int>(std::floor(py / cell - reach_cells)),
+                y1 = static_cast<int>(std::floor(py / cell + reach_cells));
       for (int y = y0; y <= y1; ++y) {
         for (int x = x0; x <= x1; ++x) {
           if (!map->inside(x, y) || !map->occupied(x, y) || !beside(x, y)) continue;
@@ -258,13 +264,14 @@ class ProximityGuard {
   };
 
   template <typename Map>
-  double limit_along(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us, const Map* map,
-                     double cell_m) const {
+  double limit_along(const GridPose& pose, double speed_mm_s, double rotation_deg_s, std::uint64_t now_us,
+                     const Map* map, double cell_m) const {
     // v * latency + v^2 / (2 a) <= free travel: the largest such v. The
     // arc beyond what this speed needs cannot lower it, so it is not walked.
     const double a = config_.deceleration_mm_s2, t = config_.latency_s;
     const double needed_mm = speed_mm_s * t + speed_mm_s * speed_mm_s / (2.0 * a);
-    const double free_mm = free_travel_m(pose, speed_mm_s, rotation_deg_s, now_us, needed_mm * 1e-3, map, cell_m) * 1000.0;
+    const double free_mm =
+        free_travel_m(pose, speed_mm_s, rotation_deg_s, now_us, needed_mm * 1e-3, map, cell_m) * 1000.0;
     if (free_mm >= needed_mm) return speed_mm_s;
     const double v = a * (std::sqrt(t * t + 2.0 * free_mm / a) - t);
     return v < speed_mm_s ? v : speed_mm_s;

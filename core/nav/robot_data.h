@@ -9,7 +9,7 @@
 namespace safepath {
 
 struct SonarReading {
-  std::uint8_t disc = 0;      // 0-based disc number (0-15 on a Pioneer 2-DX)
+  std::uint8_t disc = 0;  // 0-based disc number (0-15 on a Pioneer 2-DX)
   std::uint16_t range_mm = 0;
   std::uint64_t time_us = 0;  // when the reading arrived
   bool valid = false;         // false: no echo decoded (range meaningless)

@@ -45,7 +45,8 @@ class SonarHealth {
 
   // One reading of `disc` at now_us, the robot at (x_m, y_m, heading_rad);
   // no_echo: the reading is at the sonar's limit.
-  void observe(std::size_t disc, double range_mm, bool no_echo, std::uint64_t now_us, double x_m, double y_m, double heading_rad) {
+  void observe(std::size_t disc, double range_mm, bool no_echo, std::uint64_t now_us, double x_m, double y_m,
+               double heading_rad) {
     if (disc >= MaxDiscs) return;
     Disc& d = discs_[disc];
     const bool same = d.have_run && std::fabs(range_mm - d.run_range_mm) <= kStuckToleranceMm;

@@ -43,9 +43,8 @@ class ConstrainedDistance {
   // every cell of class <= class(start) + K: the sweeps then update only
   // those (planner.h, "bounded sweeps"). When start is unreachable the
   // search runs to the end and start stays unreached.
-  std::size_t compute(std::uint8_t* flags, Index target, std::size_t columns = Shape::kStride,
-                      std::size_t rows = H + 2, Index start = Shape::kNoIndex,
-                      std::uint32_t classes_beyond_start = kWholeMap) {
+  std::size_t compute(std::uint8_t* flags, Index target, std::size_t columns = Shape::kStride, std::size_t rows = H + 2,
+                      Index start = Shape::kNoIndex, std::uint32_t classes_beyond_start = kWholeMap) {
     // Four flag bytes at a time (the row pass runs over every cell).
     constexpr std::uint32_t kNotReachedWord = ~(0x01010101u * cell_flag::kReached);
     for (std::size_t y = 0; y < rows; ++y) {

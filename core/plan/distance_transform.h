@@ -16,8 +16,7 @@ struct DistanceTransformTraits {
   // The nearest obstacle is never further than the nearest border along
   // the shorter axis, so squared distances are bounded by this.
   static constexpr std::uint32_t kMaxDistanceCells = static_cast<std::uint32_t>((W < H ? W : H) / 2 + 1);
-  static constexpr std::uint64_t kMaxSquared =
-      static_cast<std::uint64_t>(kMaxDistanceCells) * kMaxDistanceCells;
+  static constexpr std::uint64_t kMaxSquared = static_cast<std::uint64_t>(kMaxDistanceCells) * kMaxDistanceCells;
   static constexpr bool kFitsU16 = kMaxSquared <= 0xFFFFu && (H + 2) <= 0xFFFF;
   using DistSq = std::conditional_t<kFitsU16, std::uint16_t, std::uint32_t>;
 };

@@ -31,21 +31,18 @@ struct GridShape {
   static constexpr int kWidth = W;
   static constexpr int kHeight = H;
   static constexpr std::int32_t kStride = W + 2;  // padded row length
-  static constexpr std::size_t kPaddedCells =
-      static_cast<std::size_t>(W + 2) * static_cast<std::size_t>(H + 2);
+  static constexpr std::size_t kPaddedCells = static_cast<std::size_t>(W + 2) * static_cast<std::size_t>(H + 2);
   static constexpr std::size_t kCells = static_cast<std::size_t>(W) * static_cast<std::size_t>(H);
 
   // Narrowest index type that addresses every padded cell (plus a sentinel).
   using Index = std::conditional_t<(kPaddedCells < 0xFFFFu), std::uint16_t, std::uint32_t>;
   static constexpr Index kNoIndex = static_cast<Index>(~Index{0});
 
-  static constexpr std::int32_t kOffset[kNeighbourCount] = {
-      1, -1, kStride, -kStride, kStride + 1, -kStride + 1, kStride - 1, -kStride - 1};
+  static constexpr std::int32_t kOffset[kNeighbourCount] = {1,           -1,           kStride,     -kStride,
+                                                            kStride + 1, -kStride + 1, kStride - 1, -kStride - 1};
 
   static constexpr bool contains(Cell c) { return c.x >= 0 && c.y >= 0 && c.x < W && c.y < H; }
-  static constexpr Index index(Cell c) {
-    return static_cast<Index>((c.y + 1) * kStride + (c.x + 1));
-  }
+  static constexpr Index index(Cell c) { return static_cast<Index>((c.y + 1) * kStride + (c.x + 1)); }
   static constexpr Cell cell(std::size_t padded_index) {
     return Cell{static_cast<std::int32_t>(padded_index % kStride) - 1,
                 static_cast<std::int32_t>(padded_index / kStride) - 1};
@@ -53,8 +50,7 @@ struct GridShape {
   static constexpr bool is_border(std::size_t padded_index) {
     const std::size_t x = padded_index % kStride;
     const std::size_t y = padded_index / kStride;
-    return x == 0 || y == 0 || x == static_cast<std::size_t>(W + 1) ||
-           y == static_cast<std::size_t>(H + 1);
+    return x == 0 || y == 0 || x == static_cast<std::size_t>(W + 1) || y == static_cast<std::size_t>(H + 1);
   }
 };
 
@@ -63,9 +59,9 @@ namespace cell_flag {
 constexpr std::uint8_t kObstacle = 1u << 0;  // obstacle in the map (or the border)
 constexpr std::uint8_t kGrown = 1u << 1;     // free in the map but closer than the robot radius
 constexpr std::uint8_t kBlocked = kObstacle | kGrown;
-constexpr std::uint8_t kReached = 1u << 2;   // reached by the CDT search from the current goal
-constexpr std::uint8_t kProven = 1u << 3;    // the robot's centre has been here: never grown into C-space
-constexpr std::uint8_t kDiagonalShift = 4;   // bits 4..7: diagonal direction 4..7 is legal
+constexpr std::uint8_t kReached = 1u << 2;  // reached by the CDT search from the current goal
+constexpr std::uint8_t kProven = 1u << 3;   // the robot's centre has been here: never grown into C-space
+constexpr std::uint8_t kDiagonalShift = 4;  // bits 4..7: diagonal direction 4..7 is legal
 constexpr std::uint8_t diagonal_bit(int direction) {
   return static_cast<std::uint8_t>(1u << (kDiagonalShift + direction - kOrthogonalCount));
 }

@@ -75,8 +75,7 @@ class HnnField {
   // sweep (infinity when a cell rose from 0) so callers can test
   // convergence; without, returns 0 and skips that work.
   template <bool TrackRise, typename DistSq>
-  float sweep(const Index* order, std::size_t count, const std::uint8_t* flags,
-              const DistSq* dist_sq) {
+  float sweep(const Index* order, std::size_t count, const std::uint8_t* flags, const DistSq* dist_sq) {
     if (count == 0) return 0.0f;
     float max_rise = update_target(order[0], flags, dist_sq);
     constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
@@ -127,7 +126,7 @@ class HnnField {
 
  private:
   struct RowLanes {
-    lanes::I4 above_offset;    // w0 exponent, or "zero" for illegal and unused lanes
+    lanes::I4 above_offset;  // w0 exponent, or "zero" for illegal and unused lanes
     lanes::I4 below_offset;
     lanes::I4 above_fraction;  // fraction bits of w0's mantissa (0 orthogonally)
     lanes::I4 below_fraction;
@@ -143,9 +142,7 @@ class HnnField {
     const std::int32_t ed = diagonal_weight_.exponent;
     constexpr std::int32_t kOff = ExtFloat::kZeroExponent;
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
-      const auto bit = [mask](int direction) {
-        return (mask & (1 << (direction - kOrthogonalCount))) != 0;
-      };
+      const auto bit = [mask](int direction) { return (mask & (1 << (direction - kOrthogonalCount))) != 0; };
       RowLanes& r = row_lanes_[mask];
       r.above_fraction = lanes::I4{fd, 0, fd, 0};
       r.below_fraction = lanes::I4{fd, 0, fd, 0};

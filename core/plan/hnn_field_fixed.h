@@ -245,8 +245,8 @@ class FixedHnnField {
     if (old.mantissa == 0) return HUGE_VALF;
     const std::int32_t exponent_gap = updated.exponent - old.exponent;
     if (exponent_gap > 1) return HUGE_VALF;
-    const float ratio = static_cast<float>(updated.mantissa) / static_cast<float>(old.mantissa) *
-                        (exponent_gap == 1 ? 2.0f : 1.0f);
+    const float ratio =
+        static_cast<float>(updated.mantissa) / static_cast<float>(old.mantissa) * (exponent_gap == 1 ? 2.0f : 1.0f);
     const float rise = ratio - 1.0f;
     return rise > max_rise ? rise : max_rise;
   }

@@ -84,7 +84,8 @@ class PagedHnnField {
       coefficient_exact_[sq] = ExtFloat::from_log2(log2_coefficient);
       // A smaller coefficient could take a fast result below float's normal
       // range; -1 sends such cells to the exact update.
-      coefficient_[sq] = log2_coefficient >= kFastCoefficientLog2 ? static_cast<float>(std::exp2(log2_coefficient)) : -1.0f;
+      coefficient_[sq] =
+          log2_coefficient >= kFastCoefficientLog2 ? static_cast<float>(std::exp2(log2_coefficient)) : -1.0f;
     }
   }
 
@@ -144,7 +145,8 @@ class PagedHnnField {
   static constexpr int kDiagonalCount = 4;
   static constexpr int kDiagonalMaskCount = 16;
   // Flags with every diagonal legal: the four top bits (grid.h).
-  static constexpr std::uint8_t kAllDiagonalFlags = static_cast<std::uint8_t>((kDiagonalMaskCount - 1) << cell_flag::kDiagonalShift);
+  static constexpr std::uint8_t kAllDiagonalFlags =
+      static_cast<std::uint8_t>((kDiagonalMaskCount - 1) << cell_flag::kDiagonalShift);
   static_assert(cell_flag::kDiagonalShift + kDiagonalCount == 8, "diagonal bits are the top four");
   static constexpr std::uint16_t kUntrusted = 0x8000u;
   static constexpr std::uint16_t kUnset = 0x4000u;      // never given a value: x = 0

@@ -17,11 +17,11 @@ struct HnnParams {
   // weights b^(ks/d) all equal 1. A = 32 gives b = 1/4: strictly stable, and
   // small b makes -log x closer to an octile distance, so paths are shorter
   // (README, "Which neighbour to climb to").
-  double A = 32.0;              // negative feedback gain
-  double m = 1.0;               // lateral gain
-  double I = 1.0;               // external input at the target
-  double ks = 5.0;              // safety strength (extra steps per cell ~ ks / d_i)
-  double dsafe_cells = 5.0;     // safety acts on cells closer than this to an obstacle
+  double A = 32.0;                  // negative feedback gain
+  double m = 1.0;                   // lateral gain
+  double I = 1.0;                   // external input at the target
+  double ks = 5.0;                  // safety strength (extra steps per cell ~ ks / d_i)
+  double dsafe_cells = 5.0;         // safety acts on cells closer than this to an obstacle
   double robot_radius_cells = 0.0;  // cells closer than this to an obstacle are blocked
 
   // b = 2md/A, the decay per orthogonal step of the potential (< 1 required).
@@ -30,23 +30,25 @@ struct HnnParams {
 
 enum class ParamCheck : unsigned char {
   ok,
-  not_finite,              // a parameter is NaN or infinite
-  a_not_above_2md,         // A > 2md must hold strictly (Theorems 1-3)
-  a_too_close_to_2md,      // b so close to 1 that float rounding could break strict ascent
-  m_not_positive,          // m > 0
-  i_not_positive,          // I > 0
-  ks_negative,             // ks >= 0
-  dsafe_negative,          // Dsafe >= 0
-  dsafe_above_capacity,    // Dsafe larger than the planner was compiled for
-  radius_negative,         // robot radius >= 0
-  radius_above_capacity,   // robot radius beyond the distances this planner build stores
-  decay_too_steep,         // the potential would leave the exponent range on this grid
+  not_finite,             // a parameter is NaN or infinite
+  a_not_above_2md,        // A > 2md must hold strictly (Theorems 1-3)
+  a_too_close_to_2md,     // b so close to 1 that float rounding could break strict ascent
+  m_not_positive,         // m > 0
+  i_not_positive,         // I > 0
+  ks_negative,            // ks >= 0
+  dsafe_negative,         // Dsafe >= 0
+  dsafe_above_capacity,   // Dsafe larger than the planner was compiled for
+  radius_negative,        // robot radius >= 0
+  radius_above_capacity,  // robot radius beyond the distances this planner build stores
+  decay_too_steep,        // the potential would leave the exponent range on this grid
 };
 
 constexpr const char* to_message(ParamCheck check) {
   switch (check) {
-    case ParamCheck::ok: return "parameters are valid";
-    case ParamCheck::not_finite: return "every parameter must be a finite number";
+    case ParamCheck::ok:
+      return "parameters are valid";
+    case ParamCheck::not_finite:
+      return "every parameter must be a finite number";
     case ParamCheck::a_not_above_2md:
       return "A must be strictly greater than 2*m*d (d = 4, so A > 8*m); at A = 2*m*d the "
              "network is not stable, local maxima can appear and the safety weights vanish "
@@ -54,13 +56,18 @@ constexpr const char* to_message(ParamCheck check) {
     case ParamCheck::a_too_close_to_2md:
       return "A is within 0.01% of 2*m*d; float rounding could then break the strict ascent "
              "that rules out local maxima, so choose A >= 1.0001 * 8 * m";
-    case ParamCheck::m_not_positive: return "m must be greater than 0";
-    case ParamCheck::i_not_positive: return "I must be greater than 0";
-    case ParamCheck::ks_negative: return "ks must be 0 or greater";
-    case ParamCheck::dsafe_negative: return "Dsafe must be 0 or greater";
+    case ParamCheck::m_not_positive:
+      return "m must be greater than 0";
+    case ParamCheck::i_not_positive:
+      return "I must be greater than 0";
+    case ParamCheck::ks_negative:
+      return "ks must be 0 or greater";
+    case ParamCheck::dsafe_negative:
+      return "Dsafe must be 0 or greater";
     case ParamCheck::dsafe_above_capacity:
       return "Dsafe is larger than this planner build supports (see kMaxSafeDistanceCells)";
-    case ParamCheck::radius_negative: return "the robot radius must be 0 or greater";
+    case ParamCheck::radius_negative:
+      return "the robot radius must be 0 or greater";
     case ParamCheck::radius_above_capacity:
       return "the robot radius is larger than this planner build's distance range (compact builds: < 15.97 cells)";
     case ParamCheck::decay_too_steep:
@@ -97,8 +104,7 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
   if (p.robot_radius_cells > max_radius_cells) return ParamCheck::radius_above_capacity;
   // Worst step: log2(A/m) + the diagonal weight + the largest safety
   // penalty (d_i = 1), in bits.
-  const double step_bits = std::log2(p.A / p.m) +
-                           (1.0 + kDiagonalWeightExponent + p.ks) * -std::log2(p.decay());
+  const double step_bits = std::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks) * -std::log2(p.decay());
   if (!(step_bits < max_bits_per_step(cell_count, exponent_range_bits))) return ParamCheck::decay_too_steep;
   const double input_bits = std::fabs(std::log2(p.I / p.A));
   if (!(input_bits < 0.5 * exponent_range_bits)) return ParamCheck::decay_too_steep;

@@ -45,10 +45,10 @@ namespace safepath {
 
 struct SweepBudget {
   static constexpr std::uint32_t kWholeMap = kWholeMapClasses;
-  std::uint32_t sweeps = 2;          // sweeps per decision (the paper's setting)
-  bool until_converged = false;      // instead: sweep until the field settles
-  float tolerance = 1e-6f;           // converged when no x rose by more than this (relative)
-  std::uint32_t max_sweeps = 100000; // bound for until_converged
+  std::uint32_t sweeps = 2;           // sweeps per decision (the paper's setting)
+  bool until_converged = false;       // instead: sweep until the field settles
+  float tolerance = 1e-6f;            // converged when no x rose by more than this (relative)
+  std::uint32_t max_sweeps = 100000;  // bound for until_converged
   // Bounded sweeps: update only the cells whose BFS class is at most the
   // start's plus this many (kWholeMap: every reachable cell, the paper's
   // CDTGSIM). See Planner, "Bounded sweeps".
@@ -99,8 +99,8 @@ struct PlannerStorage<W, H, PlannerMemory::compact_fpu, MaxSafeDistanceCells>
   using Field = PagedHnnField<W, H, MaxSafeDistanceCells>;
 };
 
-template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H,
-          int MaxSafeDistanceCells = 32, PlannerMemory Memory = PlannerMemory::fast>
+template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H, int MaxSafeDistanceCells = 32,
+          PlannerMemory Memory = PlannerMemory::fast>
 class Planner {
  public:
   using Shape = GridShape<W, H>;
@@ -121,9 +121,9 @@ class Planner {
   // Invalid parameters are refused (the previous ones stay) and plan()
   // returns bad_params until valid ones are set.
   ParamCheck set_params(const HnnParams& params) {
-    const ParamCheck check = check_params(params, static_cast<double>(MaxSafeDistanceCells),
-                                          static_cast<double>(Shape::kCells), max_radius_cells(),
-                                          Storage::Field::kExponentRangeBits);
+    const ParamCheck check =
+        check_params(params, static_cast<double>(MaxSafeDistanceCells), static_cast<double>(Shape::kCells),
+                     max_radius_cells(), Storage::Field::kExponentRangeBits);
     params_valid_ = check == ParamCheck::ok;
     if (!params_valid_) return check;
     const bool radius_changed = params.robot_radius_cells != params_.robot_radius_cells;
@@ -145,8 +145,7 @@ class Planner {
   const HnnParams& params() const { return params_; }
   // Largest robot radius the stored distances can tell apart.
   static double max_radius_cells() {
-    return DistanceTransform<W, H, DistSq>::kSaturated ? std::sqrt(static_cast<double>(DistSq(~DistSq{0})))
-                                                       : HUGE_VAL;
+    return DistanceTransform<W, H, DistSq>::kSaturated ? std::sqrt(static_cast<double>(DistSq(~DistSq{0}))) : HUGE_VAL;
   }
 
   // Compact planners store min(d^2, this): every squared distance below
@@ -218,8 +217,8 @@ class Planner {
   // ---- the decision pipeline ---------------------------------------------
   PlanStatus plan(Cell start, Cell goal, const SweepBudget& budget) {
     last_report_ = SweepReport{};
-    const PlanStatus ready = prepare(start, goal, budget.until_converged ? SweepBudget::kWholeMap
-                                                                         : budget.classes_beyond_start);
+    const PlanStatus ready =
+        prepare(start, goal, budget.until_converged ? SweepBudget::kWholeMap : budget.classes_beyond_start);
     if (ready != PlanStatus::ok) return ready;
     run_sweeps(budget);
     return extract_path(start);
@@ -295,8 +294,8 @@ class Planner {
     }
     const bool start_beyond = cdt_.bounded() && !(flags_[start_index] & cell_flag::kReached);
     if (order_stale_ || goal_index != goal_index_ || classes_beyond_start != order_bound_ || start_beyond) {
-      cdt_.compute(flags_, goal_index, static_cast<std::size_t>(active_columns()), static_cast<std::size_t>(active_rows()),
-                   start_index, classes_beyond_start);
+      cdt_.compute(flags_, goal_index, static_cast<std::size_t>(active_columns()),
+                   static_cast<std::size_t>(active_rows()), start_index, classes_beyond_start);
       goal_index_ = goal_index;
       order_bound_ = classes_beyond_start;
       order_stale_ = false;
@@ -381,9 +380,7 @@ class Planner {
     return x.is_zero() ? -HUGE_VAL : x.log2() * 0.6931471805599453;
   }
   double clearance(Cell c) const { return std::sqrt(static_cast<double>(dist_sq_[Shape::index(c)])); }
-  bool move_legal(Cell from, int direction) const {
-    return legal(Shape::index(from), direction);
-  }
+  bool move_legal(Cell from, int direction) const { return legal(Shape::index(from), direction); }
 
   // Reached non-target cells with no neighbour whose weighted contribution
   // exceeds their own x (local maxima, or x = 0). Must be 0 after any sweep.

@@ -15,13 +15,20 @@ enum class PlanStatus : unsigned char {
 
 constexpr const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::ok: return "ok";
-    case PlanStatus::no_path: return "no_path";
-    case PlanStatus::start_blocked: return "start_blocked";
-    case PlanStatus::goal_blocked: return "goal_blocked";
-    case PlanStatus::out_of_bounds: return "out_of_bounds";
-    case PlanStatus::bad_params: return "bad_params";
-    case PlanStatus::path_too_long: return "path_too_long";
+    case PlanStatus::ok:
+      return "ok";
+    case PlanStatus::no_path:
+      return "no_path";
+    case PlanStatus::start_blocked:
+      return "start_blocked";
+    case PlanStatus::goal_blocked:
+      return "goal_blocked";
+    case PlanStatus::out_of_bounds:
+      return "out_of_bounds";
+    case PlanStatus::bad_params:
+      return "bad_params";
+    case PlanStatus::path_too_long:
+      return "path_too_long";
   }
   return "unknown";
 }

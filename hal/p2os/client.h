@@ -45,13 +45,20 @@ enum class LinkState : unsigned char {
 
 constexpr const char* to_string(LinkState s) {
   switch (s) {
-    case LinkState::disconnected: return "disconnected";
-    case LinkState::syncing: return "syncing";
-    case LinkState::opening: return "opening";
-    case LinkState::connected: return "connected";
-    case LinkState::link_lost: return "link_lost";
-    case LinkState::recovering: return "recovering";
-    case LinkState::refused: return "refused";
+    case LinkState::disconnected:
+      return "disconnected";
+    case LinkState::syncing:
+      return "syncing";
+    case LinkState::opening:
+      return "opening";
+    case LinkState::connected:
+      return "connected";
+    case LinkState::link_lost:
+      return "link_lost";
+    case LinkState::recovering:
+      return "recovering";
+    case LinkState::refused:
+      return "refused";
   }
   return "unknown";
 }
@@ -60,9 +67,12 @@ enum class Refusal : unsigned char { none, unknown_robot, odometry_implausible }
 
 constexpr const char* to_string(Refusal r) {
   switch (r) {
-    case Refusal::none: return "none";
-    case Refusal::unknown_robot: return "the robot's SYNC2 subclass does not match the robot parameters";
-    case Refusal::odometry_implausible: return "odometry jumped implausibly too often";
+    case Refusal::none:
+      return "none";
+    case Refusal::unknown_robot:
+      return "the robot's SYNC2 subclass does not match the robot parameters";
+    case Refusal::odometry_implausible:
+      return "odometry jumped implausibly too often";
   }
   return "unknown";
 }
@@ -81,8 +91,8 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
   static constexpr std::uint64_t kReconnectAfterUs = 2000000;  // link_lost this long: handshake again
   static constexpr std::uint64_t kFirstBackoffUs = 1000000;    // pause after a failed handshake round
   static constexpr std::uint64_t kMaxBackoffUs = 8000000;
-  static constexpr std::int16_t kStandingMmS = 10;             // both wheels at most this: standing
-  static constexpr std::uint32_t kMaxOdometryFaults = 5;       // per connection, then refused
+  static constexpr std::int16_t kStandingMmS = 10;        // both wheels at most this: standing
+  static constexpr std::uint32_t kMaxOdometryFaults = 5;  // per connection, then refused
   static constexpr std::size_t kReadingCapacity = 64;
 
   P2osClient(SerialPort& port, const RobotParams& params, RobotMatch match = RobotMatch::same_subclass)
@@ -173,8 +183,8 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
     const long l = std::lround(left_mm_s / params_.vel2_divisor_mm_s);
     const long r = std::lround(right_mm_s / params_.vel2_divisor_mm_s);
     if (l < -128 || l > 127 || r < -128 || r > 127) return DriveStatus::rejected;
-    const std::int16_t packed = static_cast<std::int16_t>((static_cast<std::uint16_t>(static_cast<std::uint8_t>(l)) << 8) |
-                                                          static_cast<std::uint8_t>(r));
+    const std::int16_t packed = static_cast<std::int16_t>(
+        (static_cast<std::uint16_t>(static_cast<std::uint8_t>(l)) << 8) | static_cast<std::uint8_t>(r));
     send_int(command::kVel2, packed, now_us);
     // The keep-alive resends VEL/RVEL: make them the same motion.
     const double left = static_cast<double>(l) * params_.vel2_divisor_mm_s;
@@ -206,7 +216,9 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
     return count ? SonarStatus::ok : SonarStatus::no_data;
   }
   std::size_t disc_count() const override { return params_.sonar_count; }
-  SonarMount mount(std::size_t disc) const override { return disc < params_.sonar_count ? params_.sonar[disc] : SonarMount{0, 0, 0}; }
+  SonarMount mount(std::size_t disc) const override {
+    return disc < params_.sonar_count ? params_.sonar[disc] : SonarMount{0, 0, 0};
+  }
   std::uint32_t dropped_readings() const { return dropped_readings_; }
 
  private:
@@ -232,7 +244,7 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
     if (state_ == LinkState::refused || state_ == LinkState::disconnected) return;
     if (state_ == LinkState::syncing) {
       if (sync_step_ < 0) return;  // waiting out a back-off
-      if (is_sip) {  // the robot is still open from an earlier client (or from us): close it, start over
+      if (is_sip) {                // the robot is still open from an earlier client (or from us): close it, start over
         send_int(command::kClose, 1, now_us);
         sync_step_ = 0;
         step_deadline_us_ = now_us + 200000;
@@ -351,7 +363,8 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
     const double a = -static_cast<double>(theta0_raw_) * params_.angle_conv_rad;
     drive_.odometry.x_mm = dx * std::cos(a) - dy * std::sin(a);
     drive_.odometry.y_mm = dx * std::sin(a) + dy * std::cos(a);
-    drive_.odometry.theta_deg = static_cast<double>(odometry_.theta_units()) * params_.angle_conv_rad * 57.29577951308232;
+    drive_.odometry.theta_deg =
+        static_cast<double>(odometry_.theta_units()) * params_.angle_conv_rad * 57.29577951308232;
     drive_.left_mm_s = sip.left_mm_s;
     drive_.right_mm_s = sip.right_mm_s;
     // A contact shows in two SIPs in a row (a stalled robot stays stalled):
@@ -469,7 +482,7 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
   std::uint64_t last_stop_us_ = 0;
   std::uint64_t backoff_us_ = kFirstBackoffUs;
   std::uint32_t handshake_rounds_ = 0;
-  std::uint32_t odometry_faults_ = 0;        // this connection
+  std::uint32_t odometry_faults_ = 0;  // this connection
   std::uint32_t odometry_faults_total_ = 0;
   Refusal refusal_ = Refusal::none;
   bool reconnecting_ = false;

@@ -7,9 +7,9 @@
 namespace safepath::hal::p2os {
 
 namespace command {
-constexpr std::uint8_t kPulse = 0;   // SYNC0 before OPEN
-constexpr std::uint8_t kOpen = 1;    // SYNC1 before OPEN
-constexpr std::uint8_t kClose = 2;   // SYNC2 when bare and not open
+constexpr std::uint8_t kPulse = 0;  // SYNC0 before OPEN
+constexpr std::uint8_t kOpen = 1;   // SYNC1 before OPEN
+constexpr std::uint8_t kClose = 2;  // SYNC2 when bare and not open
 constexpr std::uint8_t kPolling = 3;
 constexpr std::uint8_t kEnable = 4;
 constexpr std::uint8_t kSetA = 5;
@@ -39,8 +39,10 @@ constexpr std::uint8_t kSoundTog = 92;
 // (VEL, RVEL, ROTATE, VEL2) or any position command (MOVE, HEAD, DHEAD,
 // DCHEAD). A stop, a zero speed and everything else cannot.
 constexpr bool is_motion_command(std::uint8_t type, bool has_argument, std::int32_t argument) {
-  if (type == command::kMove || type == command::kHead || type == command::kDHead || type == command::kDCHead) return true;
-  const bool speed = type == command::kVel || type == command::kRVel || type == command::kRotate || type == command::kVel2;
+  if (type == command::kMove || type == command::kHead || type == command::kDHead || type == command::kDCHead)
+    return true;
+  const bool speed =
+      type == command::kVel || type == command::kRVel || type == command::kRotate || type == command::kVel2;
   return speed && has_argument && argument != 0;
 }
 

@@ -73,12 +73,15 @@ class PacketWriter {
     bytes_[size_++] = v;
     return *this;
   }
-  PacketWriter& u16(std::uint16_t v) { return u8(static_cast<std::uint8_t>(v & 0xFF)).u8(static_cast<std::uint8_t>(v >> 8)); }
+  PacketWriter& u16(std::uint16_t v) {
+    return u8(static_cast<std::uint8_t>(v & 0xFF)).u8(static_cast<std::uint8_t>(v >> 8));
+  }
   PacketWriter& s16(std::int16_t v) { return u16(static_cast<std::uint16_t>(v)); }
   // A command's signed integer argument: type byte + magnitude.
   PacketWriter& int_argument(std::int32_t v) {
     const std::int32_t magnitude = v < 0 ? -v : v;
-    return u8(v < 0 ? kArgNegative : kArgPositive).u16(static_cast<std::uint16_t>(magnitude > 0xFFFF ? 0xFFFF : magnitude));
+    return u8(v < 0 ? kArgNegative : kArgPositive)
+        .u16(static_cast<std::uint16_t>(magnitude > 0xFFFF ? 0xFFFF : magnitude));
   }
   // NUL-terminated string (SYNC2 and CONFIG replies).
   PacketWriter& c_string(const char* s) {
@@ -204,7 +207,7 @@ class PacketParser {
     const std::size_t failed = 1 + count_;
     const std::size_t queued = rescan_size_ - rescan_at_;
     if (failed + queued > kRescanCapacity) return;  // never with the sizes above; dropping is safe
-    if (failed > rescan_at_) {  // overlapping move: copy from the end
+    if (failed > rescan_at_) {                      // overlapping move: copy from the end
       for (std::size_t i = queued; i > 0; --i) rescan_[failed + i - 1] = rescan_[rescan_at_ + i - 1];
     } else {
       for (std::size_t i = 0; i < queued; ++i) rescan_[failed + i] = rescan_[rescan_at_ + i];

@@ -15,13 +15,13 @@ namespace safepath::hal::p2os {
 constexpr std::size_t kMaxSipReadings = 32;
 
 struct SipSonarReading {
-  std::uint8_t disc;       // 0-based
-  std::uint16_t range_raw; // x range_conv_mm
+  std::uint8_t disc;        // 0-based
+  std::uint16_t range_raw;  // x range_conv_mm
 };
 
 struct Sip {
   bool moving = false;
-  std::uint16_t x_raw = 0;   // low 15 bits used, wraps at 32768
+  std::uint16_t x_raw = 0;  // low 15 bits used, wraps at 32768
   std::uint16_t y_raw = 0;
   std::int16_t theta_raw = 0;  // 4096 per turn
   std::int16_t left_mm_s = 0;
@@ -108,7 +108,8 @@ class OdometryUnwrapper {
     while (dtheta > 2048) dtheta -= 4096;
     while (dtheta < -2048) dtheta += 4096;
     const std::int32_t x15 = signed15(sip.x_raw), y15 = signed15(sip.y_raw);
-    const bool near_origin = x15 <= kMaxStepUnits && x15 >= -kMaxStepUnits && y15 <= kMaxStepUnits && y15 >= -kMaxStepUnits;
+    const bool near_origin =
+        x15 <= kMaxStepUnits && x15 >= -kMaxStepUnits && y15 <= kMaxStepUnits && y15 >= -kMaxStepUnits;
     if (reset_pending_ && near_origin) {
       // The encoders restarted: the raw values now are the motion since.
       reset_pending_ = false;

@@ -11,9 +11,9 @@ namespace safepath::posix {
 
 struct AStarResult {
   bool found = false;
-  double length = 0.0;          // octile, in cells
-  std::vector<Cell> path;       // start to goal
-  std::size_t expanded = 0;     // nodes taken from the open list
+  double length = 0.0;       // octile, in cells
+  std::vector<Cell> path;    // start to goal
+  std::size_t expanded = 0;  // nodes taken from the open list
 };
 
 class AStar {

@@ -95,9 +95,12 @@ void DStarLite::recompute_rhs(int s) {
 
 void DStarLite::update_vertex(int s) {
   const bool inconsistent = g_[s] != rhs_[s];
-  if (inconsistent && in_heap(s)) heap_update(s, key(s));
-  else if (inconsistent) heap_push(s, key(s));
-  else if (in_heap(s)) heap_remove(s);
+  if (inconsistent && in_heap(s))
+    heap_update(s, key(s));
+  else if (inconsistent)
+    heap_push(s, key(s));
+  else if (in_heap(s))
+    heap_remove(s);
 }
 
 void DStarLite::compute_shortest_path() {

@@ -65,10 +65,10 @@ class DStarLite {
   std::vector<std::uint8_t> blocked_;
   std::vector<Cost> g_;
   std::vector<Cost> rhs_;
-  std::vector<Key> heap_key_;   // key of each cell while queued
-  std::vector<int> heap_pos_;   // position in heap_, -1 if not queued
+  std::vector<Key> heap_key_;  // key of each cell while queued
+  std::vector<int> heap_pos_;  // position in heap_, -1 if not queued
   std::vector<int> heap_;
-  std::vector<int> changed_;    // cells changed since the last replan
+  std::vector<int> changed_;  // cells changed since the last replan
 };
 
 }  // namespace safepath::posix

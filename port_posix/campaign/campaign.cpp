@@ -16,13 +16,14 @@
 namespace safepath::posix {
 namespace {
 
-constexpr double kPairClearanceCells = 4.0;  // 0.4 m at 0.1 m cells
+constexpr double kPairClearanceCells = 4.0;    // 0.4 m at 0.1 m cells
 constexpr double kPairSeparationCells = 50.0;  // 5 m
 
 using PairPlanner = Planner<128, 128>;
 
 // Up to `count` pairs on one world by the suite's rule, drawn with `seed`.
-std::vector<CampaignPair> draw_pairs(const CampaignWorld& world, std::size_t world_index, int count, std::uint32_t seed) {
+std::vector<CampaignPair> draw_pairs(const CampaignWorld& world, std::size_t world_index, int count,
+                                     std::uint32_t seed) {
   auto planner = std::make_unique<PairPlanner>();
   HnnParams params;
   params.robot_radius_cells = kPairClearanceCells;
@@ -81,10 +82,11 @@ CampaignSuite campaign_suite(const std::string& office_map_path, std::uint32_t s
   for (const char* family : {"rooms", "corridor", "warehouse", "clutter", "dead_ends", "u_traps"}) {
     std::vector<CampaignPair> pairs;
     for (std::uint32_t seed = base + 1; seed <= base + 2; ++seed) {
-      suite.worlds.push_back(CampaignWorld{family, std::string(family) + "-" + std::to_string(seed), generated(family, seed)});
-      const std::vector<CampaignPair> drawn = draw_pairs(suite.worlds.back(), suite.worlds.size() - 1, 2,
-                                                             static_cast<std::uint32_t>(1000 * suite.worlds.size() + seed - base +
-                                                                                   100000 * base));
+      suite.worlds.push_back(
+          CampaignWorld{family, std::string(family) + "-" + std::to_string(seed), generated(family, seed)});
+      const std::vector<CampaignPair> drawn =
+          draw_pairs(suite.worlds.back(), suite.worlds.size() - 1, 2,
+                     static_cast<std::uint32_t>(1000 * suite.worlds.size() + seed - base + 100000 * base));
       pairs.insert(pairs.end(), drawn.begin(), drawn.end());
     }
     by_family.push_back(pairs);
@@ -102,8 +104,9 @@ CampaignSuite campaign_suite(const std::string& office_map_path, std::uint32_t s
   return suite;
 }
 
-std::vector<CampaignRun> run_campaign(const CampaignSuite& suite, const CampaignOptions& options,
-                                      const std::function<void(std::size_t, std::size_t, const CampaignRun&)>& progress) {
+std::vector<CampaignRun> run_campaign(
+    const CampaignSuite& suite, const CampaignOptions& options,
+    const std::function<void(std::size_t, std::size_t, const CampaignRun&)>& progress) {
   const std::size_t pair_count =
       options.pair_limit == 0 ? suite.pairs.size() : std::min(options.pair_limit, suite.pairs.size());
   std::vector<CampaignRun> runs;

@@ -69,8 +69,9 @@ struct CampaignOptions {
 
 // Runs every pair under every seed; progress(k, total, run) is called after
 // each run from the calling thread's lock (may be empty).
-std::vector<CampaignRun> run_campaign(const CampaignSuite& suite, const CampaignOptions& options,
-                                      const std::function<void(std::size_t, std::size_t, const CampaignRun&)>& progress);
+std::vector<CampaignRun> run_campaign(
+    const CampaignSuite& suite, const CampaignOptions& options,
+    const std::function<void(std::size_t, std::size_t, const CampaignRun&)>& progress);
 
 CampaignSummary summarise(const std::vector<CampaignRun>& runs);
 

@@ -33,8 +33,8 @@ class Arguments {
   std::string error_;
 };
 
-bool parse_cell(const std::string& text, Cell& out);        // "X,Y"
-bool parse_double(const std::string& text, double& out);    // finite
+bool parse_cell(const std::string& text, Cell& out);      // "X,Y"
+bool parse_double(const std::string& text, double& out);  // finite
 bool parse_unsigned(const std::string& text, unsigned long& out);
 // A --seed value: a whole number from 0 to 2^32 - 1.
 bool parse_seed(const std::string& text, std::uint32_t& out);

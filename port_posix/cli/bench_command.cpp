@@ -149,7 +149,8 @@ int run_bench_command(int argc, char** argv) {
     if (parse_query_option(option, args, query)) continue;
     if (option == "--repeat") {
       if (!args.value_of(option, value)) break;
-      if (!parse_unsigned(value, repetitions) || repetitions < 1 || repetitions > 10000) args.fail("--repeat needs 1..10000");
+      if (!parse_unsigned(value, repetitions) || repetitions < 1 || repetitions > 10000)
+        args.fail("--repeat needs 1..10000");
     } else if (option == "--json") {
       json = true;
     } else if (option == "--explore") {
@@ -163,7 +164,8 @@ int run_bench_command(int argc, char** argv) {
   if (args.error().empty() && !query.map_path.empty() && (!query.have_start || !query.have_goal)) {
     args.fail("--map needs --start and --goal");
   }
-  if (args.error().empty() && query.map_path.empty() && (query.have_start || query.have_goal)) args.fail("--start/--goal need --map");
+  if (args.error().empty() && query.map_path.empty() && (query.have_start || query.have_goal))
+    args.fail("--start/--goal need --map");
   if (!args.error().empty()) {
     std::fprintf(stderr, "safepath bench: %s (see 'safepath bench --help')\n", args.error().c_str());
     return kExitUsage;
@@ -219,7 +221,14 @@ int run_bench_command(int argc, char** argv) {
       w.key("reachable").value(r.reachable);
       w.key("repetitions").value(r.repetitions);
       w.key("phases_ms").begin_object();
-      w.key("edt").value(r.edt_ms, 4).key("cdt").value(r.cdt_ms, 4).key("sweeps").value(r.sweeps_ms, 4).key("path").value(r.path_ms, 4);
+      w.key("edt")
+          .value(r.edt_ms, 4)
+          .key("cdt")
+          .value(r.cdt_ms, 4)
+          .key("sweeps")
+          .value(r.sweeps_ms, 4)
+          .key("path")
+          .value(r.path_ms, 4);
       w.end_object();
       w.key("hnn_length").value(r.hnn_length, 3);
       w.key("astar_length").value(r.astar_length, 3);
@@ -227,8 +236,8 @@ int run_bench_command(int argc, char** argv) {
       w.end_object();
       std::printf("%s\n", w.str().c_str());
     } else {
-      std::printf("%-12s %9zu %10.3f %10.3f %9.3f %9.3f %9.3f %12.2f %10.3f %9.3f\n", r.name.c_str(), r.cells, r.replan_ms,
-                  r.edt_ms, r.cdt_ms, r.sweeps_ms, r.path_ms, r.sweep_ns_per_cell, r.astar_ms, ratio);
+      std::printf("%-12s %9zu %10.3f %10.3f %9.3f %9.3f %9.3f %12.2f %10.3f %9.3f\n", r.name.c_str(), r.cells,
+                  r.replan_ms, r.edt_ms, r.cdt_ms, r.sweeps_ms, r.path_ms, r.sweep_ns_per_cell, r.astar_ms, ratio);
       std::printf("%-12s status %s, HNN path %.1f cells (min clearance %.2f), A* %.1f cells; medians of %d runs\n", "",
                   r.status.c_str(), r.hnn_length, r.hnn_min_clearance, r.astar_length, r.repetitions);
     }

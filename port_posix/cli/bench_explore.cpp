@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "port_posix/cli/commands.h"
-#include "port_posix/explore/explore_scene.h"
 #include "port_posix/explore/exploration.h"
+#include "port_posix/explore/explore_scene.h"
 #include "port_posix/maps/map_generators.h"
 #include "port_posix/output/json_writer.h"
 #include "port_posix/worlds/bundled_world.h"
@@ -135,10 +135,11 @@ int run_bench_explore(bool json, bool include_large) {
       j.end_object();
       std::printf("%s\n", j.str().c_str());
     } else {
-      const std::pair<const char*, const RunSummary*> rows[] = {{"hnn ks=5", &hnn}, {"hnn ks=0", &shortest}, {"hnn bound=4", &bounded}, {"d*lite", &dstar}};
+      const std::pair<const char*, const RunSummary*> rows[] = {
+          {"hnn ks=5", &hnn}, {"hnn ks=0", &shortest}, {"hnn bound=4", &bounded}, {"d*lite", &dstar}};
       for (const auto& [label, s] : rows) {
-        std::printf("%-11s %-12s %-11s %9zu %9.1f %9.2f %12.0f %12.0f\n", w.name.c_str(), label, s->status.c_str(), s->decisions,
-                    s->length, s->min_clearance, s->replan_us_median, s->replan_us_max);
+        std::printf("%-11s %-12s %-11s %9zu %9.1f %9.2f %12.0f %12.0f\n", w.name.c_str(), label, s->status.c_str(),
+                    s->decisions, s->length, s->min_clearance, s->replan_us_median, s->replan_us_max);
       }
     }
   }

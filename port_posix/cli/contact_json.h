@@ -9,9 +9,12 @@ namespace safepath::posix {
 
 inline const char* to_string(LearnedClass c) {
   switch (c) {
-    case LearnedClass::free: return "free";
-    case LearnedClass::uncertain: return "uncertain";
-    case LearnedClass::obstacle: return "obstacle";
+    case LearnedClass::free:
+      return "free";
+    case LearnedClass::uncertain:
+      return "uncertain";
+    case LearnedClass::obstacle:
+      return "obstacle";
   }
   return "unknown";
 }

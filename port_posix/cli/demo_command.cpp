@@ -145,7 +145,13 @@ int run_demo_command(int argc, char** argv) {
     j.key("status").value(report.status);
     j.key("legs").begin_array();
     for (const auto& leg : report.legs) {
-      j.begin_object().key("reached").value(leg.reached).key("sim_time_s").value(leg.sim_time_s, 1).key("distance_m").value(leg.distance_m, 2);
+      j.begin_object()
+          .key("reached")
+          .value(leg.reached)
+          .key("sim_time_s")
+          .value(leg.sim_time_s, 1)
+          .key("distance_m")
+          .value(leg.distance_m, 2);
       j.key("end_state").value(leg.end_state).end_object();
     }
     j.end_array();
@@ -167,7 +173,10 @@ int run_demo_command(int argc, char** argv) {
     for (const CutReport& c : report.cuts) {
       j.begin_object().key("start_s").value(c.cut.start_s, 2).key("duration_s").value(c.cut.duration_s, 2);
       j.key("direction").value(std::string(to_string(c.cut.direction)));
-      j.key("stop_command_latency_s").value(c.stop_command_latency_s, 2).key("standing_latency_s").value(c.standing_latency_s, 2);
+      j.key("stop_command_latency_s")
+          .value(c.stop_command_latency_s, 2)
+          .key("standing_latency_s")
+          .value(c.standing_latency_s, 2);
       j.key("motion_commands_while_down").value(static_cast<unsigned>(c.motion_commands)).end_object();
     }
     j.end_array().end_object();
@@ -177,7 +186,8 @@ int run_demo_command(int argc, char** argv) {
     j.end_object();
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("safepath demo on %s (%dx%d cells of %.2f m), %s\n", query.map_path.empty() ? kBundledOfficeName : query.map_path.c_str(), world.width, world.height,
+    std::printf("safepath demo on %s (%dx%d cells of %.2f m), %s\n",
+                query.map_path.empty() ? kBundledOfficeName : query.map_path.c_str(), world.width, world.height,
                 options.resolution_m, options.realtime ? "real time" : "lockstep");
     for (std::size_t k = 0; k < report.legs.size(); ++k) {
       const auto& leg = report.legs[k];
@@ -186,17 +196,20 @@ int run_demo_command(int argc, char** argv) {
     }
     std::printf("collisions: %u, closest approach to a wall: %.3f m, loop overruns: %u\n", report.collisions,
                 report.min_clearance_m, report.overruns);
-    std::printf("tick compute time: median %.0f us, max %.0f us over %zu ticks\n", report.tick_us_median, report.tick_us_max,
-                report.ticks);
+    std::printf("tick compute time: median %.0f us, max %.0f us over %zu ticks\n", report.tick_us_median,
+                report.tick_us_max, report.ticks);
     if (options.link_faults.any()) {
-      std::printf("link: %u bad packets, %u link losses, %u odometry faults; injected %llu corrupted, %llu dropped bytes\n",
-                  report.bad_packets, report.link_losses, report.odometry_faults,
-                  static_cast<unsigned long long>(report.link_stats.bytes_corrupted),
-                  static_cast<unsigned long long>(report.link_stats.bytes_dropped));
+      std::printf(
+          "link: %u bad packets, %u link losses, %u odometry faults; injected %llu corrupted, %llu dropped bytes\n",
+          report.bad_packets, report.link_losses, report.odometry_faults,
+          static_cast<unsigned long long>(report.link_stats.bytes_corrupted),
+          static_cast<unsigned long long>(report.link_stats.bytes_dropped));
       for (const CutReport& c : report.cuts) {
-        std::printf("cut %s at %.1f s for %.1f s: first stop %.2f s after the last SIP, robot standing after %.2f s, %u motion commands while down\n",
-                    to_string(c.cut.direction), c.cut.start_s, c.cut.duration_s, c.stop_command_latency_s, c.standing_latency_s,
-                    c.motion_commands);
+        std::printf(
+            "cut %s at %.1f s for %.1f s: first stop %.2f s after the last SIP, robot standing after %.2f s, %u motion "
+            "commands while down\n",
+            to_string(c.cut.direction), c.cut.start_s, c.cut.duration_s, c.stop_command_latency_s, c.standing_latency_s,
+            c.motion_commands);
       }
     }
     std::printf("wrote %s and %s\n", svg_path.c_str(), csv_path.c_str());

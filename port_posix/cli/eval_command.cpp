@@ -144,10 +144,12 @@ int run_eval_command(int argc, char** argv) {
                   p.start.y, p.goal.x, p.goal.y, run.seed);
     return std::string(text);
   };
-  const std::vector<CampaignRun> runs = run_campaign(suite, options, [&](std::size_t k, std::size_t total, const CampaignRun& run) {
-    std::fprintf(stderr, "safepath eval: [%zu/%zu] %s: %s, %u contacts, clearance %.3f m\n", k, total, label(run).c_str(),
-                 end_states(run.report).c_str(), run.report.collisions, run.report.min_clearance_m);
-  });
+  const std::vector<CampaignRun> runs =
+      run_campaign(suite, options, [&](std::size_t k, std::size_t total, const CampaignRun& run) {
+        std::fprintf(stderr, "safepath eval: [%zu/%zu] %s: %s, %u contacts, clearance %.3f m\n", k, total,
+                     label(run).c_str(), end_states(run.report).c_str(), run.report.collisions,
+                     run.report.min_clearance_m);
+      });
   const CampaignSummary s = summarise(runs);
   if (json) {
     JsonWriter j;
@@ -171,12 +173,22 @@ int run_eval_command(int argc, char** argv) {
       j.key("min_body_clearance_m").value(r.min_clearance_m, 3);
       write_contacts(j, r.contacts);
       j.key("plan_through_obstacle_ticks").value(static_cast<unsigned>(r.plan_through_obstacle_ticks));
-      j.key("ticks").value(r.ticks).key("tick_us_median").value(r.tick_us_median, 1).key("tick_us_max").value(r.tick_us_max, 1);
+      j.key("ticks")
+          .value(r.ticks)
+          .key("tick_us_median")
+          .value(r.tick_us_median, 1)
+          .key("tick_us_max")
+          .value(r.tick_us_max, 1);
       j.end_object();
     }
     j.end_array();
     j.key("summary").begin_object();
-    j.key("runs").value(s.runs).key("round_trips").value(s.round_trips).key("runs_with_contact").value(s.runs_with_contact);
+    j.key("runs")
+        .value(s.runs)
+        .key("round_trips")
+        .value(s.round_trips)
+        .key("runs_with_contact")
+        .value(s.runs_with_contact);
     j.key("median_back_there_ratio").value(s.median_back_there_ratio, 3);
     j.key("worst_body_clearance_m").value(s.worst_body_clearance_m, 3);
     j.key("plan_through_obstacle_ticks").value(s.plan_through_obstacle_ticks).key("ticks").value(s.ticks);
@@ -184,11 +196,13 @@ int run_eval_command(int argc, char** argv) {
     j.end_object().end_object();
     std::printf("%s\n", j.str().c_str());
   } else {
-    std::printf("%-38s %-16s %-16s %8s %9s %8s  %s\n", "run", "there", "back", "contacts", "clear_m", "bad_plan", "end");
+    std::printf("%-38s %-16s %-16s %8s %9s %8s  %s\n", "run", "there", "back", "contacts", "clear_m", "bad_plan",
+                "end");
     for (const CampaignRun& run : runs) {
       const ExperimentReport& r = run.report;
-      std::printf("%-38s %-16s %-16s %8u %9.3f %8u  %s\n", label(run).c_str(), leg_text(r, 0).c_str(), leg_text(r, 1).c_str(),
-                  r.collisions, r.min_clearance_m, r.plan_through_obstacle_ticks, end_states(r).c_str());
+      std::printf("%-38s %-16s %-16s %8u %9.3f %8u  %s\n", label(run).c_str(), leg_text(r, 0).c_str(),
+                  leg_text(r, 1).c_str(), r.collisions, r.min_clearance_m, r.plan_through_obstacle_ticks,
+                  end_states(r).c_str());
     }
     std::printf("\nround trips completed: %zu of %zu (%.1f%%)\n", s.round_trips, s.runs,
                 s.runs == 0 ? 0.0 : 100.0 * static_cast<double>(s.round_trips) / static_cast<double>(s.runs));

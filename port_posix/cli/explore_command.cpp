@@ -8,8 +8,8 @@
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/plan_options.h"
 #include "port_posix/cli/planner_capacity.h"
-#include "port_posix/explore/explore_scene.h"
 #include "port_posix/explore/exploration.h"
+#include "port_posix/explore/explore_scene.h"
 #include "port_posix/output/json_writer.h"
 
 namespace safepath::posix {
@@ -75,21 +75,26 @@ int parse_explore_options(int argc, char** argv, ExploreOptions& o) {
     if (parse_query_option(option, args, o.query)) continue;
     if (option == "--radius") {
       if (!args.value_of(option, value)) break;
-      if (!parse_double(value, o.settings.radius_cells) || o.settings.radius_cells < 1.0 || o.settings.radius_cells > 200.0) {
+      if (!parse_double(value, o.settings.radius_cells) || o.settings.radius_cells < 1.0 ||
+          o.settings.radius_cells > 200.0) {
         args.fail("--radius needs a number from 1 to 200 (cells)");
       }
     } else if (option == "--sense") {
       if (!args.value_of(option, value)) break;
-      if (value == "los") o.settings.sense = SenseMode::line_of_sight;
-      else if (value == "disc") o.settings.sense = SenseMode::disc;
-      else args.fail("--sense needs 'los' or 'disc'");
+      if (value == "los")
+        o.settings.sense = SenseMode::line_of_sight;
+      else if (value == "disc")
+        o.settings.sense = SenseMode::disc;
+      else
+        args.fail("--sense needs 'los' or 'disc'");
     } else if (option == "--sweeps") {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 100000) args.fail("--sweeps needs an integer from 1 to 100000");
       o.budget.sweeps = static_cast<std::uint32_t>(n);
     } else if (option == "--sweep-bound") {
       if (!args.value_of(option, value)) break;
-      if (!parse_unsigned(value, n) || n > 1000000) args.fail("--sweep-bound needs an integer from 0 to 1000000 (BFS classes)");
+      if (!parse_unsigned(value, n) || n > 1000000)
+        args.fail("--sweep-bound needs an integer from 0 to 1000000 (BFS classes)");
       o.budget.classes_beyond_start = static_cast<std::uint32_t>(n);
     } else if (option == "--round-trip") {
       if (!args.value_of(option, value)) break;
@@ -128,8 +133,10 @@ int explore_with(const GridMap& world, const ExploreOptions& o) {
     return kExitNoPath;
   }
   std::string status_override;
-  if (world.is_blocked(o.query.start.x, o.query.start.y)) status_override = "start_blocked";
-  else if (world.is_blocked(o.query.goal.x, o.query.goal.y)) status_override = "goal_blocked";
+  if (world.is_blocked(o.query.start.x, o.query.start.y))
+    status_override = "start_blocked";
+  else if (world.is_blocked(o.query.goal.x, o.query.goal.y))
+    status_override = "goal_blocked";
   const std::vector<double> clearance = world_clearance(world);
   std::vector<std::size_t> leg_starts;
   std::vector<Cell> frame_trajectory = {o.query.start};
@@ -157,8 +164,9 @@ int explore_with(const GridMap& world, const ExploreOptions& o) {
       char name[64];
       std::snprintf(name, sizeof name, "/decision_%06zu.svg", ++frame);
       std::ofstream out(o.frames_dir + name, std::ios::binary);
-      out << render_svg(explore_scene(world, [&](Cell c) { return agent.obstacle(c); }, frame_trajectory, frame_leg_starts,
-                                      o.query.start, o.query.goal, "decision " + std::to_string(frame)));
+      out << render_svg(explore_scene(
+          world, [&](Cell c) { return agent.obstacle(c); }, frame_trajectory, frame_leg_starts, o.query.start,
+          o.query.goal, "decision " + std::to_string(frame)));
       frames_ok = static_cast<bool>(out);
     });
   } else {
@@ -206,17 +214,19 @@ int explore_with(const GridMap& world, const ExploreOptions& o) {
     std::printf("status: %s\n", report.status.c_str());
     for (std::size_t k = 0; k < report.legs.size(); ++k) {
       const auto& leg = report.legs[k];
-      std::printf("leg %zu: (%d,%d) -> (%d,%d) %s after %zu decisions, length %.1f cells, min clearance %.2f, "
-                  "replan median %.0f us, max %.0f us\n",
-                  k + 1, leg.from.x, leg.from.y, leg.to.x, leg.to.y, leg.reached ? "reached" : "NOT reached", leg.decisions,
-                  leg.length, leg.min_clearance, leg.replan_us_median(), leg.replan_us_max());
+      std::printf(
+          "leg %zu: (%d,%d) -> (%d,%d) %s after %zu decisions, length %.1f cells, min clearance %.2f, "
+          "replan median %.0f us, max %.0f us\n",
+          k + 1, leg.from.x, leg.from.y, leg.to.x, leg.to.y, leg.reached ? "reached" : "NOT reached", leg.decisions,
+          leg.length, leg.min_clearance, leg.replan_us_median(), leg.replan_us_max());
     }
     std::printf("collisions: %zu, illegal moves: %zu\n", report.collisions, report.illegal_moves);
   }
   if (!o.svg_path.empty()) {
     std::ofstream svg(o.svg_path, std::ios::binary);
-    svg << render_svg(explore_scene(world, [&](Cell c) { return agent.obstacle(c); }, report.trajectory, leg_starts, o.query.start,
-                                    o.query.goal, "safepath explore: " + o.query.map_path));
+    svg << render_svg(explore_scene(
+        world, [&](Cell c) { return agent.obstacle(c); }, report.trajectory, leg_starts, o.query.start, o.query.goal,
+        "safepath explore: " + o.query.map_path));
     if (!svg) {
       std::fprintf(stderr, "safepath explore: cannot write SVG file '%s'\n", o.svg_path.c_str());
       return kExitUsage;

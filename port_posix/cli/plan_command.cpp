@@ -99,7 +99,12 @@ int plan_on(P& planner, const GridMap& map, const PlanOptions& o) {
     std::fprintf(stderr, "safepath plan: bad parameters: %s\n", to_message(check));
     if (o.json) {
       JsonWriter json;
-      json.begin_object().key("status").value(to_string(PlanStatus::bad_params)).key("error").value(to_message(check)).end_object();
+      json.begin_object()
+          .key("status")
+          .value(to_string(PlanStatus::bad_params))
+          .key("error")
+          .value(to_message(check))
+          .end_object();
       std::printf("%s\n", json.str().c_str());
     }
     return kExitUsage;
@@ -126,10 +131,11 @@ int plan_on(P& planner, const GridMap& map, const PlanOptions& o) {
     json.key("sweeps").value(static_cast<unsigned>(result.sweeps.sweeps_run));
     json.key("converged").value(result.sweeps.converged);
     json.key("cells").value(static_cast<std::size_t>(map.width) * map.height);
-    json.key("reachable").value(result.status == PlanStatus::out_of_bounds || result.status == PlanStatus::start_blocked ||
-                                        result.status == PlanStatus::goal_blocked
-                                    ? std::size_t{0}
-                                    : planner.reachable_count());
+    json.key("reachable")
+        .value(result.status == PlanStatus::out_of_bounds || result.status == PlanStatus::start_blocked ||
+                       result.status == PlanStatus::goal_blocked
+                   ? std::size_t{0}
+                   : planner.reachable_count());
     json.key("timing_us").begin_object();
     json.key("edt").value(result.times.edt_us, 1);
     json.key("cdt").value(result.times.cdt_us, 1);
@@ -184,11 +190,12 @@ int run_plan_command(int argc, char** argv) {
     return kExitUsage;
   }
   const GridMap& map = loaded.map;
-  for (const auto& [name, c] : {std::pair<const char*, Cell>{"start", o.query.start}, std::pair<const char*, Cell>{"goal", o.query.goal}}) {
+  for (const auto& [name, c] :
+       {std::pair<const char*, Cell>{"start", o.query.start}, std::pair<const char*, Cell>{"goal", o.query.goal}}) {
     if (c.x < 0 || c.y < 0 || c.x >= map.width || c.y >= map.height) {
-      return usage_error(std::string(name) + " " + cell_text(c.x, c.y) + " lies outside the " + std::to_string(map.width) + "x" +
-                         std::to_string(map.height) + " map (cells 0.." + std::to_string(map.width - 1) + ", 0.." +
-                         std::to_string(map.height - 1) + ")");
+      return usage_error(std::string(name) + " " + cell_text(c.x, c.y) + " lies outside the " +
+                         std::to_string(map.width) + "x" + std::to_string(map.height) + " map (cells 0.." +
+                         std::to_string(map.width - 1) + ", 0.." + std::to_string(map.height - 1) + ")");
     }
   }
   return with_planner_for(loaded.map.width, loaded.map.height,

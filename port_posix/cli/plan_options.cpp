@@ -4,13 +4,20 @@ namespace safepath::posix {
 
 bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& params, MapLoadOptions& map_options) {
   double* target = nullptr;
-  if (option == "--A") target = &params.A;
-  else if (option == "--m") target = &params.m;
-  else if (option == "--I") target = &params.I;
-  else if (option == "--ks") target = &params.ks;
-  else if (option == "--dsafe") target = &params.dsafe_cells;
-  else if (option == "--robot-radius") target = &params.robot_radius_cells;
-  else if (option == "--pgm-threshold") target = &map_options.pgm_threshold;
+  if (option == "--A")
+    target = &params.A;
+  else if (option == "--m")
+    target = &params.m;
+  else if (option == "--I")
+    target = &params.I;
+  else if (option == "--ks")
+    target = &params.ks;
+  else if (option == "--dsafe")
+    target = &params.dsafe_cells;
+  else if (option == "--robot-radius")
+    target = &params.robot_radius_cells;
+  else if (option == "--pgm-threshold")
+    target = &map_options.pgm_threshold;
   if (!target) return false;
   std::string text;
   if (!args.value_of(option, text)) return true;
@@ -30,7 +37,8 @@ bool parse_query_option(const std::string& option, Arguments& args, MapQuery& qu
   const bool is_start = option == "--start";
   std::string value;
   if (!args.value_of(option, value)) return true;
-  if (!parse_cell(value, is_start ? query.start : query.goal)) args.fail(option + " needs X,Y integers, got '" + value + "'");
+  if (!parse_cell(value, is_start ? query.start : query.goal))
+    args.fail(option + " needs X,Y integers, got '" + value + "'");
   (is_start ? query.have_start : query.have_goal) = true;
   return true;
 }

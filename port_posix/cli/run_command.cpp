@@ -72,9 +72,9 @@ struct RunLimits {
 };
 
 template <int W, int H>
-int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& config, const hal::p2os::RobotParams& robot,
-             hal::p2os::RobotMatch match, Cell start, Cell goal, std::FILE* csv, const RunLimits& limits,
-             const std::string& port_name) {
+int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& config,
+             const hal::p2os::RobotParams& robot, hal::p2os::RobotMatch match, Cell start, Cell goal, std::FILE* csv,
+             const RunLimits& limits, const std::string& port_name) {
   auto firmware = std::make_unique<RobotFirmware<W, H>>(port, config, robot, match);
   if (firmware->params_check() != ParamCheck::ok) {
     std::fprintf(stderr, "safepath run: bad parameters: %s\n", to_message(firmware->params_check()));
@@ -100,8 +100,8 @@ int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& co
     if (clock.now_us() > t0 + deadline + kTickPeriodUs) ++overruns;
     const double now_s = static_cast<double>(deadline) * 1e-6;
     std::fprintf(csv, "%.1f,%.3f,%.3f,%.1f,%d,%d,%.0f,%u,%s,%s\n", now_s, r.pose.x_m, r.pose.y_m,
-                 r.pose.heading_rad * 180.0 / kPiValue, r.output.translation_mm_s, r.output.rotation_deg_s, r.compute_us,
-                 r.output.sweeps, to_string(r.output.state), hal::p2os::to_string(r.link));
+                 r.pose.heading_rad * 180.0 / kPiValue, r.output.translation_mm_s, r.output.rotation_deg_s,
+                 r.compute_us, r.output.sweeps, to_string(r.output.state), hal::p2os::to_string(r.link));
     if (r.link != last_link) {
       std::fprintf(stderr, "safepath run: %.1f s: link %s\n", now_s, hal::p2os::to_string(r.link));
       if (last_link == hal::p2os::LinkState::connected) down_since_s = now_s;
@@ -126,20 +126,24 @@ int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& co
     const auto& client = firmware->client();
     if (r.link == hal::p2os::LinkState::refused) {
       reason = client.refusal() == hal::p2os::Refusal::unknown_robot
-                   ? "robot refused: it reports subclass '" + printable(client.robot_subclass(), 24) + "', these are the " +
-                         robot.subclass + " parameters (name them with --robot to drive it anyway)"
+                   ? "robot refused: it reports subclass '" + printable(client.robot_subclass(), 24) +
+                         "', these are the " + robot.subclass +
+                         " parameters (name them with --robot to drive it anyway)"
                    : std::string("robot refused: ") + to_string(client.refusal());
       code = kExitLink;
       break;
     }
     if (!client.ever_connected() && now_s >= limits.connect_timeout_s) {
-      reason = "no P2OS robot answered on " + printable(port_name, 80) + " within " + format_seconds(limits.connect_timeout_s) +
-               " (" + std::to_string(client.handshake_rounds()) + " handshake rounds)";
+      reason = "no P2OS robot answered on " + printable(port_name, 80) + " within " +
+               format_seconds(limits.connect_timeout_s) + " (" + std::to_string(client.handshake_rounds()) +
+               " handshake rounds)";
       code = kExitLink;
       break;
     }
-    if (client.ever_connected() && r.link != hal::p2os::LinkState::connected && now_s - down_since_s >= limits.link_timeout_s) {
-      reason = "the link stayed down for " + format_seconds(limits.link_timeout_s) + " (stops were sent while it was down)";
+    if (client.ever_connected() && r.link != hal::p2os::LinkState::connected &&
+        now_s - down_since_s >= limits.link_timeout_s) {
+      reason =
+          "the link stayed down for " + format_seconds(limits.link_timeout_s) + " (stops were sent while it was down)";
       code = kExitLink;
       break;
     }
@@ -151,9 +155,11 @@ int run_loop(hal::SerialPort& port, hal::Clock& clock, const NavigatorConfig& co
   firmware->shutdown(tick * kTickPeriodUs);
   std::fflush(csv);
   const auto& client = firmware->client();
-  std::fprintf(stderr, "safepath run: %s after %.1f s, %u overruns, link %s, %u link losses, %u bad packets, %u odometry faults\n",
-               client.ever_connected() ? to_string(state) : "never connected", static_cast<double>(tick) * 0.1, overruns, hal::p2os::to_string(client.link_state()),
-               client.link_losses(), client.bad_packets(), client.odometry_faults());
+  std::fprintf(
+      stderr,
+      "safepath run: %s after %.1f s, %u overruns, link %s, %u link losses, %u bad packets, %u odometry faults\n",
+      client.ever_connected() ? to_string(state) : "never connected", static_cast<double>(tick) * 0.1, overruns,
+      hal::p2os::to_string(client.link_state()), client.link_losses(), client.bad_packets(), client.odometry_faults());
   if (!reason.empty()) std::fprintf(stderr, "safepath run: %s\n", reason.c_str());
   return code;
 }
@@ -188,7 +194,8 @@ int run_run_command(int argc, char** argv) {
       if (!parse_unsigned(value, baud)) args.fail("--baud needs a number");
     } else if (option == "--size") {
       if (!args.value_of(option, value)) break;
-      if (!parse_cell(value, size) || size.x < 2 || size.y < 2 || size.x > 512 || size.y > 512) args.fail("--size needs W,H from 2 to 512");
+      if (!parse_cell(value, size) || size.x < 2 || size.y < 2 || size.x > 512 || size.y > 512)
+        args.fail("--size needs W,H from 2 to 512");
     } else if (option == "--resolution") {
       if (!args.value_of(option, value)) break;
       if (!parse_double(value, config.resolution_m) || config.resolution_m < 0.02 || config.resolution_m > 1.0) {
@@ -201,10 +208,12 @@ int run_run_command(int argc, char** argv) {
       if (!parse_double(value, limits.max_time_s) || limits.max_time_s <= 0) args.fail("--max-time needs seconds");
     } else if (option == "--connect-timeout") {
       if (!args.value_of(option, value)) break;
-      if (!parse_double(value, limits.connect_timeout_s) || limits.connect_timeout_s <= 0) args.fail("--connect-timeout needs seconds");
+      if (!parse_double(value, limits.connect_timeout_s) || limits.connect_timeout_s <= 0)
+        args.fail("--connect-timeout needs seconds");
     } else if (option == "--link-timeout") {
       if (!args.value_of(option, value)) break;
-      if (!parse_double(value, limits.link_timeout_s) || limits.link_timeout_s <= 0) args.fail("--link-timeout needs seconds");
+      if (!parse_double(value, limits.link_timeout_s) || limits.link_timeout_s <= 0)
+        args.fail("--link-timeout needs seconds");
     } else if (option == "--robot") {
       if (!args.value_of(option, value)) break;
       robot = hal::p2os::find_robot(value.c_str());
@@ -224,7 +233,8 @@ int run_run_command(int argc, char** argv) {
   for (const Cell c : {query.start, query.goal}) {
     if (c.x < 0 || c.y < 0 || c.x >= size.x || c.y >= size.y) {
       return usage_error((c.x == query.start.x && c.y == query.start.y ? "start " : "goal ") + cell_text(c.x, c.y) +
-                         " lies outside the " + std::to_string(size.x) + "x" + std::to_string(size.y) + " map (--size)");
+                         " lies outside the " + std::to_string(size.x) + "x" + std::to_string(size.y) +
+                         " map (--size)");
     }
   }
   ReopeningPort::Opener opener;
@@ -233,7 +243,8 @@ int run_run_command(int argc, char** argv) {
     const std::string address = port_name.substr(4);
     const auto colon = address.rfind(':');
     unsigned long tcp_port = 0;
-    if (colon == std::string::npos || !parse_unsigned(address.substr(colon + 1), tcp_port) || tcp_port == 0 || tcp_port > 65535) {
+    if (colon == std::string::npos || !parse_unsigned(address.substr(colon + 1), tcp_port) || tcp_port == 0 ||
+        tcp_port > 65535) {
       return usage_error("--port tcp: needs tcp:HOST:PORT");
     }
     const std::string host = address.substr(0, colon);
@@ -257,9 +268,10 @@ int run_run_command(int argc, char** argv) {
   MonotonicClock clock;
   ReopeningPort port(opener, clock, opened);
   install_stop_handlers();
-  const int code = size.x <= 128 && size.y <= 128
-                       ? run_loop<128, 128>(port, clock, config, *robot, match, query.start, query.goal, csv, limits, port_name)
-                       : run_loop<512, 512>(port, clock, config, *robot, match, query.start, query.goal, csv, limits, port_name);
+  const int code =
+      size.x <= 128 && size.y <= 128
+          ? run_loop<128, 128>(port, clock, config, *robot, match, query.start, query.goal, csv, limits, port_name)
+          : run_loop<512, 512>(port, clock, config, *robot, match, query.start, query.goal, csv, limits, port_name);
   if (csv != stdout) std::fclose(csv);
   return code;
 }

@@ -177,7 +177,8 @@ int run_sim_command(int argc, char** argv) {
       if (!parse_seed(value, config.seed)) args.fail("--seed needs a number from 0 to 4294967295");
     } else if (option == "--handshake-timeout") {
       if (!args.value_of(option, value)) break;
-      if (!parse_seconds(value, limits.handshake_timeout_us)) args.fail("--handshake-timeout needs seconds (0 to 86400)");
+      if (!parse_seconds(value, limits.handshake_timeout_us))
+        args.fail("--handshake-timeout needs seconds (0 to 86400)");
     } else if (option == "--idle-timeout") {
       if (!args.value_of(option, value)) break;
       if (!parse_seconds(value, limits.idle_timeout_us)) args.fail("--idle-timeout needs seconds (0 to 86400)");
@@ -204,7 +205,9 @@ int run_sim_command(int argc, char** argv) {
     return usage_error("--start must be a free cell inside the world");
   }
   install_stop_handlers();
-  RobotSim sim(world, config, TruePose{(s.x + 0.5) * config.resolution_m, world.height * config.resolution_m - (s.y + 0.5) * config.resolution_m, 0.0});
+  RobotSim sim(world, config,
+               TruePose{(s.x + 0.5) * config.resolution_m,
+                        world.height * config.resolution_m - (s.y + 0.5) * config.resolution_m, 0.0});
   if (use_pty) {
     const OpenResult pty = open_pty_master();
     if (pty.fd < 0) {
@@ -226,7 +229,8 @@ int run_sim_command(int argc, char** argv) {
   sockaddr_in bound{};
   socklen_t bound_size = sizeof bound;
   getsockname(server.fd, reinterpret_cast<sockaddr*>(&bound), &bound_size);  // the real port when 0 was asked
-  std::printf("safepath sim: listening on %s:%u\n", listen.substr(0, colon).c_str(), static_cast<unsigned>(ntohs(bound.sin_port)));
+  std::printf("safepath sim: listening on %s:%u\n", listen.substr(0, colon).c_str(),
+              static_cast<unsigned>(ntohs(bound.sin_port)));
   std::fflush(stdout);
   while (!g_stop_requested) {
     pollfd p{server.fd, POLLIN, 0};

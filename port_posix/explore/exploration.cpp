@@ -16,13 +16,20 @@ double LegReport::replan_us_max() const {
 
 std::string explore_status_name(PlanStatus status) {
   switch (status) {
-    case PlanStatus::no_path: return "unreachable";
-    case PlanStatus::start_blocked: return "start_blocked";
-    case PlanStatus::goal_blocked: return "goal_blocked";
-    case PlanStatus::bad_params: return "bad_params";
-    case PlanStatus::out_of_bounds: return "out_of_bounds";
-    case PlanStatus::path_too_long: return "path_too_long";
-    case PlanStatus::ok: return "reached";
+    case PlanStatus::no_path:
+      return "unreachable";
+    case PlanStatus::start_blocked:
+      return "start_blocked";
+    case PlanStatus::goal_blocked:
+      return "goal_blocked";
+    case PlanStatus::bad_params:
+      return "bad_params";
+    case PlanStatus::out_of_bounds:
+      return "out_of_bounds";
+    case PlanStatus::path_too_long:
+      return "path_too_long";
+    case PlanStatus::ok:
+      return "reached";
   }
   return "unknown";
 }

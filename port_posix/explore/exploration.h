@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "port_posix/explore/grid_explorer.h"
 #include "port_posix/baselines/astar.h"
 #include "port_posix/baselines/dstar_lite.h"
+#include "port_posix/explore/grid_explorer.h"
 #include "port_posix/explore/grid_sensor.h"
 #include "port_posix/maps/grid_map.h"
 
@@ -24,8 +24,8 @@ namespace safepath::posix {
 struct ExploreSettings {
   double radius_cells = 10.0;  // the paper's perception radius
   SenseMode sense = SenseMode::line_of_sight;
-  int legs = 1;                // --round-trip N: S->G, G->S, ... N legs in all
-  std::size_t step_cap = 0;    // decisions per leg; 0: 4 * cells
+  int legs = 1;              // --round-trip N: S->G, G->S, ... N legs in all
+  std::size_t step_cap = 0;  // decisions per leg; 0: 4 * cells
 };
 
 struct LegReport {
@@ -33,7 +33,7 @@ struct LegReport {
   Cell to{};
   bool reached = false;
   std::size_t decisions = 0;
-  double length = 0.0;  // octile cells travelled
+  double length = 0.0;                                             // octile cells travelled
   double min_clearance = std::numeric_limits<double>::infinity();  // true-world cells
   std::vector<double> replan_us;
   double replan_us_median() const;
@@ -43,9 +43,9 @@ struct LegReport {
 struct ExploreReport {
   std::string status = "reached";  // reached, unreachable, step_limit, start_blocked, goal_blocked, bad_params
   std::vector<LegReport> legs;
-  std::vector<Cell> trajectory;  // every cell visited, the start first
-  std::size_t collisions = 0;    // moves commanded into a true obstacle (refused)
-  std::size_t illegal_moves = 0; // moves that are not one legal 8-connected step
+  std::vector<Cell> trajectory;   // every cell visited, the start first
+  std::size_t collisions = 0;     // moves commanded into a true obstacle (refused)
+  std::size_t illegal_moves = 0;  // moves that are not one legal 8-connected step
 };
 
 // What a frame callback sees after each decision.
@@ -129,7 +129,8 @@ ExploreReport explore(const GridMap& world, const std::vector<double>& true_clea
   using Clock = std::chrono::steady_clock;
   ExploreReport report;
   GridSensor sensor(world, settings.radius_cells, settings.sense);
-  const std::size_t cap = settings.step_cap ? settings.step_cap : 4 * static_cast<std::size_t>(world.width) * world.height;
+  const std::size_t cap =
+      settings.step_cap ? settings.step_cap : 4 * static_cast<std::size_t>(world.width) * world.height;
   agent.reset(world.width, world.height);
   Cell position = start;
   report.trajectory.push_back(position);
@@ -152,8 +153,10 @@ ExploreReport explore(const GridMap& world, const std::vector<double>& true_clea
       }
       const int direction = move_direction(position, d.next);
       if (direction < 0 || !map_move_legal(world, position, direction)) {
-        if (direction >= 0 && world.is_blocked(d.next.x, d.next.y)) ++report.collisions;
-        else ++report.illegal_moves;
+        if (direction >= 0 && world.is_blocked(d.next.x, d.next.y))
+          ++report.collisions;
+        else
+          ++report.illegal_moves;
       } else {
         leg.length += direction < kOrthogonalCount ? 1.0 : 1.4142135623730951;
         position = d.next;

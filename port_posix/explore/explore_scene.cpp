@@ -4,8 +4,9 @@
 
 namespace safepath::posix {
 
-SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& known, const std::vector<Cell>& trajectory,
-                       const std::vector<std::size_t>& leg_starts, Cell start, Cell goal, const std::string& title) {
+SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& known,
+                       const std::vector<Cell>& trajectory, const std::vector<std::size_t>& leg_starts, Cell start,
+                       Cell goal, const std::string& title) {
   static const char* kLegColours[] = {"#e8202a", "#1f6fd6", "#2aa84a", "#d67b1f", "#8e44ad", "#17a2b8"};
   SvgScene scene;
   scene.width_cells = world.width;
@@ -18,10 +19,12 @@ SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& kn
       const bool learned = known(Cell{x, y});
       const bool real = world.is_blocked(x, y);
       std::uint8_t v = 255;
-      if (learned) v = 25;        // learned obstacle
-      else if (real) v = 190;     // obstacle the robot never saw
+      if (learned)
+        v = 25;  // learned obstacle
+      else if (real)
+        v = 190;  // obstacle the robot never saw
       rgb[0] = rgb[1] = rgb[2] = v;
-      if (learned && !real) {     // a false obstacle (not in simulation, but shown if it happens)
+      if (learned && !real) {  // a false obstacle (not in simulation, but shown if it happens)
         rgb[0] = 200;
         rgb[1] = 40;
         rgb[2] = 40;
@@ -51,7 +54,8 @@ std::vector<double> world_clearance(const GridMap& world) {
     planner.update_map();
     std::vector<double> out(static_cast<std::size_t>(world.width) * world.height);
     for (int y = 0; y < world.height; ++y)
-      for (int x = 0; x < world.width; ++x) out[static_cast<std::size_t>(y) * world.width + x] = planner.clearance(Cell{x, y});
+      for (int x = 0; x < world.width; ++x)
+        out[static_cast<std::size_t>(y) * world.width + x] = planner.clearance(Cell{x, y});
     return out;
   });
 }

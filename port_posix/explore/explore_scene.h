@@ -14,8 +14,9 @@ namespace safepath::posix {
 
 // known(c): the robot's own map says obstacle. leg_starts[k]: index in
 // `trajectory` where leg k begins.
-SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& known, const std::vector<Cell>& trajectory,
-                       const std::vector<std::size_t>& leg_starts, Cell start, Cell goal, const std::string& title);
+SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& known,
+                       const std::vector<Cell>& trajectory, const std::vector<std::size_t>& leg_starts, Cell start,
+                       Cell goal, const std::string& title);
 
 // The true world's obstacle distance per cell (exact EDT, border as wall).
 std::vector<double> world_clearance(const GridMap& world);

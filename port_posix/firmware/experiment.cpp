@@ -84,7 +84,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   } run_clock(clock, t0);
   FaultyLink faulty(firmware_end, run_clock, o.link_faults);
   const bool faults = o.link_faults.any();
-  hal::SerialPort& firmware_port = faults ? static_cast<hal::SerialPort&>(faulty) : static_cast<hal::SerialPort&>(firmware_end);
+  hal::SerialPort& firmware_port =
+      faults ? static_cast<hal::SerialPort&>(faulty) : static_cast<hal::SerialPort&>(firmware_end);
   auto firmware = std::make_unique<RobotFirmware<W, H>>(firmware_port, o.navigator);
   if (firmware->params_check() != ParamCheck::ok) {
     report.status = "setup_error";
@@ -119,7 +120,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     clock.wait_until_us(t0 + sim_us);
     if (o.realtime) {
       const double late = static_cast<double>(clock.now_us()) - static_cast<double>(t0 + sim_us);
-      if (sim_us % kTickPeriodUs == 0) report.period_jitter_us_max = std::max(report.period_jitter_us_max, std::fabs(late));
+      if (sim_us % kTickPeriodUs == 0)
+        report.period_jitter_us_max = std::max(report.period_jitter_us_max, std::fabs(late));
     }
     // Robot side: bytes from the pty, physics, bytes back.
     for (int reads = 0; reads < 16; ++reads) {
@@ -206,10 +208,10 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     if (o.realtime && clock.now_us() > t0 + sim_us + kTickPeriodUs) ++report.overruns;
     if (csv) {
       char line[256];
-      std::snprintf(line, sizeof line, "%.1f,%.3f,%.3f,%.1f,%d,%d,%.0f,%u,%s,%s,%s\n", static_cast<double>(sim_us) * 1e-6, r.pose.x_m,
-                    r.pose.y_m, r.pose.heading_rad * 180.0 / kPiValue, r.output.translation_mm_s, r.output.rotation_deg_s,
-                    r.compute_us, r.output.sweeps, to_string(r.output.state), to_string(r.output.plan_status),
-                    hal::p2os::to_string(r.link));
+      std::snprintf(line, sizeof line, "%.1f,%.3f,%.3f,%.1f,%d,%d,%.0f,%u,%s,%s,%s\n",
+                    static_cast<double>(sim_us) * 1e-6, r.pose.x_m, r.pose.y_m, r.pose.heading_rad * 180.0 / kPiValue,
+                    r.output.translation_mm_s, r.output.rotation_deg_s, r.compute_us, r.output.sweeps,
+                    to_string(r.output.state), to_string(r.output.plan_status), hal::p2os::to_string(r.link));
       csv << line;
     }
     const NavigatorState s = r.output.state;
@@ -264,7 +266,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   const auto& himm = firmware->navigator().himm();
   for (int y = 0; y < world.height && y < H; ++y) {
     for (int x = 0; x < world.width && x < W; ++x) {
-      report.learned[static_cast<std::size_t>(y) * world.width + x] = static_cast<std::uint8_t>(learned_class(himm, x, y));
+      report.learned[static_cast<std::size_t>(y) * world.width + x] =
+          static_cast<std::uint8_t>(learned_class(himm, x, y));
     }
   }
   return report;
@@ -281,7 +284,8 @@ ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, con
   return r;
 }
 
-SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, double resolution_m, Cell start, Cell goal) {
+SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, double resolution_m, Cell start,
+                          Cell goal) {
   static const char* kColours[] = {"#e8202a", "#1f6fd6", "#2aa84a", "#d67b1f"};
   SvgScene scene;
   scene.width_cells = world.width;
@@ -292,7 +296,8 @@ SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, 
       "plans (thin), trajectories";
   scene.raster_rgb.resize(static_cast<std::size_t>(world.width) * world.height * 3);
   for (std::size_t i = 0; i < static_cast<std::size_t>(world.width) * world.height; ++i) {
-    const LearnedClass learned = report.learned.empty() ? LearnedClass::free : static_cast<LearnedClass>(report.learned[i]);
+    const LearnedClass learned =
+        report.learned.empty() ? LearnedClass::free : static_cast<LearnedClass>(report.learned[i]);
     const bool real = world.blocked[i] != 0;
     std::uint8_t* rgb = &scene.raster_rgb[i * 3];
     const auto paint = [rgb](std::uint8_t r, std::uint8_t g, std::uint8_t b) {
@@ -301,9 +306,15 @@ SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, 
       rgb[2] = b;
     };
     switch (learned) {
-      case LearnedClass::obstacle: real ? paint(25, 25, 25) : paint(130, 60, 170); break;
-      case LearnedClass::uncertain: real ? paint(150, 150, 150) : paint(215, 215, 215); break;
-      case LearnedClass::free: real ? paint(150, 150, 150) : paint(255, 255, 255); break;
+      case LearnedClass::obstacle:
+        real ? paint(25, 25, 25) : paint(130, 60, 170);
+        break;
+      case LearnedClass::uncertain:
+        real ? paint(150, 150, 150) : paint(215, 215, 215);
+        break;
+      case LearnedClass::free:
+        real ? paint(150, 150, 150) : paint(255, 255, 255);
+        break;
     }
   }
   static const char* kPlanColours[] = {"#f08080", "#80a8f0", "#80d090", "#f0b060"};
@@ -322,7 +333,8 @@ SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, 
     line.colour = kColours[leg % 4];
     line.label = leg == 0 ? "S to G" : (leg == 1 ? "G back to S" : "leg " + std::to_string(leg + 1));
     line.width_cells = 0.5;
-    const std::size_t end = leg + 1 < report.leg_starts.size() ? report.leg_starts[leg + 1] + 1 : report.trajectory.size();
+    const std::size_t end =
+        leg + 1 < report.leg_starts.size() ? report.leg_starts[leg + 1] + 1 : report.trajectory.size();
     for (std::size_t i = report.leg_starts[leg]; i < end; ++i) {
       line.points.push_back({report.trajectory[i].x / resolution_m, report.trajectory[i].y / resolution_m});
     }
@@ -330,7 +342,8 @@ SvgScene experiment_scene(const GridMap& world, const ExperimentReport& report, 
   }
   char closest[48];
   std::snprintf(closest, sizeof closest, "closest %.3f m", report.min_clearance_m);
-  scene.markers.push_back({{report.closest_at.x / resolution_m, report.closest_at.y / resolution_m}, "#c000c0", closest});
+  scene.markers.push_back(
+      {{report.closest_at.x / resolution_m, report.closest_at.y / resolution_m}, "#c000c0", closest});
   scene.markers.push_back({{start.x + 0.5, start.y + 0.5}, "#30d030", "S"});
   scene.markers.push_back({{goal.x + 0.5, goal.y + 0.5}, "#ff8c00", "G"});
   return scene;

@@ -28,7 +28,8 @@ struct TickRecord {
 template <int W, int H>
 class RobotFirmware {
  public:
-  RobotFirmware(hal::SerialPort& port, const NavigatorConfig& config, const hal::p2os::RobotParams& robot = hal::p2os::kP2dx,
+  RobotFirmware(hal::SerialPort& port, const NavigatorConfig& config,
+                const hal::p2os::RobotParams& robot = hal::p2os::kP2dx,
                 hal::p2os::RobotMatch match = hal::p2os::RobotMatch::same_subclass)
       : client_(port, robot, match), loop_(client_) {
     check_ = loop_.configure(config);

@@ -1,11 +1,11 @@
 #include "port_posix/maps/grid_map.h"
 
-#include "port_posix/output/printable.h"
-
 #include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+
+#include "port_posix/output/printable.h"
 
 namespace safepath::posix {
 namespace {
@@ -63,9 +63,12 @@ MapLoadResult parse_movingai(const std::string& content, const MapLoadOptions& o
   int height = 0;
   int width = 0;
   constexpr int kSanity = 1 << 20;
-  if (!parse_positive_int(height_text, kSanity, height)) return failure("MovingAI map: bad height '" + printable(height_text, 32) + "'");
-  if (!parse_positive_int(width_text, kSanity, width)) return failure("MovingAI map: bad width '" + printable(width_text, 32) + "'");
-  if (width > options.max_width || height > options.max_height) return failure(size_limit_message(width, height, options));
+  if (!parse_positive_int(height_text, kSanity, height))
+    return failure("MovingAI map: bad height '" + printable(height_text, 32) + "'");
+  if (!parse_positive_int(width_text, kSanity, width))
+    return failure("MovingAI map: bad width '" + printable(width_text, 32) + "'");
+  if (width > options.max_width || height > options.max_height)
+    return failure(size_limit_message(width, height, options));
   std::string line;
   if (!std::getline(in, line)) return failure("MovingAI map: missing 'map' line");
   if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -76,7 +79,8 @@ MapLoadResult parse_movingai(const std::string& content, const MapLoadOptions& o
   result.map.blocked.assign(static_cast<std::size_t>(width) * height, 1);
   for (int y = 0; y < height; ++y) {
     if (!std::getline(in, line)) {
-      return failure("MovingAI map: " + std::to_string(height) + " rows declared but only " + std::to_string(y) + " found");
+      return failure("MovingAI map: " + std::to_string(height) + " rows declared but only " + std::to_string(y) +
+                     " found");
     }
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (static_cast<int>(line.size()) != width) {
@@ -122,14 +126,19 @@ MapLoadResult parse_pgm(const std::string& content, const MapLoadOptions& option
   int height = 0;
   int maxval = 0;
   constexpr int kSanity = 1 << 20;
-  if (!next_pgm_token(content, pos, token) || !parse_positive_int(token, kSanity, width)) return failure("PGM: bad width");
-  if (!next_pgm_token(content, pos, token) || !parse_positive_int(token, kSanity, height)) return failure("PGM: bad height");
-  if (!next_pgm_token(content, pos, token) || !parse_positive_int(token, 65535, maxval)) return failure("PGM: bad maxval (1..65535)");
-  if (width > options.max_width || height > options.max_height) return failure(size_limit_message(width, height, options));
+  if (!next_pgm_token(content, pos, token) || !parse_positive_int(token, kSanity, width))
+    return failure("PGM: bad width");
+  if (!next_pgm_token(content, pos, token) || !parse_positive_int(token, kSanity, height))
+    return failure("PGM: bad height");
+  if (!next_pgm_token(content, pos, token) || !parse_positive_int(token, 65535, maxval))
+    return failure("PGM: bad maxval (1..65535)");
+  if (width > options.max_width || height > options.max_height)
+    return failure(size_limit_message(width, height, options));
   const std::size_t count = static_cast<std::size_t>(width) * height;
   std::vector<int> pixels(count);
   if (binary) {
-    if (pos >= content.size() || !std::isspace(static_cast<unsigned char>(content[pos]))) return failure("PGM: missing white space after maxval");
+    if (pos >= content.size() || !std::isspace(static_cast<unsigned char>(content[pos])))
+      return failure("PGM: missing white space after maxval");
     ++pos;  // exactly one white-space byte before the raster
     const std::size_t bytes_per_pixel = maxval > 255 ? 2 : 1;
     if (content.size() - pos < count * bytes_per_pixel) return failure("PGM: raster is truncated");
@@ -159,13 +168,15 @@ MapLoadResult parse_pgm(const std::string& content, const MapLoadOptions& option
 }  // namespace
 
 MapLoadResult parse_map_text(const std::string& content, const MapLoadOptions& options) {
-  if (content.size() >= 2 && content[0] == 'P' && (content[1] == '2' || content[1] == '5')) return parse_pgm(content, options);
+  if (content.size() >= 2 && content[0] == 'P' && (content[1] == '2' || content[1] == '5'))
+    return parse_pgm(content, options);
   if (content.compare(0, 5, "type ") == 0) return parse_movingai(content, options);
   return failure("unknown map format: expected a MovingAI .map ('type ...') or a PGM (P2/P5)");
 }
 
 std::string to_map_text(const GridMap& map) {
-  std::string text = "type octile\nheight " + std::to_string(map.height) + "\nwidth " + std::to_string(map.width) + "\nmap\n";
+  std::string text =
+      "type octile\nheight " + std::to_string(map.height) + "\nwidth " + std::to_string(map.width) + "\nmap\n";
   text.reserve(text.size() + static_cast<std::size_t>(map.width + 1) * static_cast<std::size_t>(map.height));
   for (int y = 0; y < map.height; ++y) {
     for (int x = 0; x < map.width; ++x) text += map.is_blocked(x, y) ? '@' : '.';

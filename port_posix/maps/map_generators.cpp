@@ -68,7 +68,8 @@ GridMap maze_map(int width, int height, int corridor, std::uint32_t seed) {
     for (int k = 0; k < 4; ++k) {
       const int nx = cx + dx[k];
       const int ny = cy + dy[k];
-      if (nx >= 0 && ny >= 0 && nx < cols && ny < rows && !visited[static_cast<std::size_t>(ny) * cols + nx]) options[n++] = k;
+      if (nx >= 0 && ny >= 0 && nx < cols && ny < rows && !visited[static_cast<std::size_t>(ny) * cols + nx])
+        options[n++] = k;
     }
     if (n == 0) {
       stack.pop_back();
@@ -81,8 +82,10 @@ GridMap maze_map(int width, int height, int corridor, std::uint32_t seed) {
     carve_room(nx, ny);
     // Open the wall between the two rooms.
     for (int t = 0; t < corridor; ++t) {
-      if (dx[k] != 0) set(map, 1 + std::max(cx, nx) * pitch - 1, 1 + cy * pitch + t, 0);
-      else set(map, 1 + cx * pitch + t, 1 + std::max(cy, ny) * pitch - 1, 0);
+      if (dx[k] != 0)
+        set(map, 1 + std::max(cx, nx) * pitch - 1, 1 + cy * pitch + t, 0);
+      else
+        set(map, 1 + cx * pitch + t, 1 + std::max(cy, ny) * pitch - 1, 0);
     }
     stack.push_back({nx, ny});
   }
@@ -160,10 +163,18 @@ GridMap spiral_map(int width, int height, int gap, std::uint32_t seed) {
     const int corner = (ring + static_cast<int>(seed % 4)) % 4;
     for (int t = 1; t <= gap; ++t) {
       switch (corner) {
-        case 0: set(map, x0 + t, y0, 0); break;
-        case 1: set(map, x1, y0 + t, 0); break;
-        case 2: set(map, x1 - t, y1, 0); break;
-        default: set(map, x0, y1 - t, 0); break;
+        case 0:
+          set(map, x0 + t, y0, 0);
+          break;
+        case 1:
+          set(map, x1, y0 + t, 0);
+          break;
+        case 2:
+          set(map, x1 - t, y1, 0);
+          break;
+        default:
+          set(map, x0, y1 - t, 0);
+          break;
       }
     }
   }
@@ -196,8 +207,10 @@ GridMap furnished_rooms_map(int width, int height, int room_size, int door_width
       for (int p = 0; p < pieces; ++p) {
         const int w = 2 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner / 2)));
         const int h = 2 + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner / 2)));
-        const int x0 = room_x + 1 + keep_clear + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner - w)));
-        const int y0 = room_y + 1 + keep_clear + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner - h)));
+        const int x0 =
+            room_x + 1 + keep_clear + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner - w)));
+        const int y0 =
+            room_y + 1 + keep_clear + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, inner - h)));
         for (int y = y0; y < y0 + h; ++y)
           for (int x = x0; x < x0 + w; ++x) set(map, x, y, 1);
       }
@@ -243,7 +256,8 @@ GridMap warehouse_map(int width, int height, int aisle_width, std::uint32_t seed
   const int end_aisle = aisle_width + 1;  // cross aisles at both ends
   for (int y = aisle_width + 1; y + kShelfDepth < height - aisle_width; y += kShelfDepth + aisle_width) {
     // A row of shelves, broken by one cross aisle at a random place.
-    const int gap = end_aisle + aisle_width + static_cast<int>(rng() % static_cast<unsigned>(std::max(1, width - 4 * end_aisle - aisle_width)));
+    const int gap = end_aisle + aisle_width +
+                    static_cast<int>(rng() % static_cast<unsigned>(std::max(1, width - 4 * end_aisle - aisle_width)));
     for (int x = end_aisle; x < width - end_aisle; ++x) {
       if (x >= gap && x < gap + aisle_width) continue;
       for (int d = 0; d < kShelfDepth; ++d) set(map, x, y + d, 1);

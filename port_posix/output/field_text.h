@@ -20,8 +20,10 @@ bool write_field_text(const P& planner, const std::string& path, std::string& er
     for (int x = 0; x < planner.width(); ++x) {
       const double v = planner.log_potential(Cell{x, y});
       if (x > 0) std::fputc(' ', file);
-      if (v == -HUGE_VAL) std::fputs("-inf", file);
-      else std::fprintf(file, "%.9g", v);
+      if (v == -HUGE_VAL)
+        std::fputs("-inf", file);
+      else
+        std::fprintf(file, "%.9g", v);
     }
     std::fputc('\n', file);
   }

@@ -9,10 +9,28 @@ namespace safepath::posix {
 
 class JsonWriter {
  public:
-  JsonWriter& begin_object() { separate(); text_ += '{'; first_ = true; return *this; }
-  JsonWriter& end_object() { text_ += '}'; first_ = false; return *this; }
-  JsonWriter& begin_array() { separate(); text_ += '['; first_ = true; return *this; }
-  JsonWriter& end_array() { text_ += ']'; first_ = false; return *this; }
+  JsonWriter& begin_object() {
+    separate();
+    text_ += '{';
+    first_ = true;
+    return *this;
+  }
+  JsonWriter& end_object() {
+    text_ += '}';
+    first_ = false;
+    return *this;
+  }
+  JsonWriter& begin_array() {
+    separate();
+    text_ += '[';
+    first_ = true;
+    return *this;
+  }
+  JsonWriter& end_array() {
+    text_ += ']';
+    first_ = false;
+    return *this;
+  }
   JsonWriter& key(const char* name) {
     separate();
     append_string(name);
@@ -20,10 +38,26 @@ class JsonWriter {
     first_ = true;  // the value that follows needs no comma
     return *this;
   }
-  JsonWriter& value(const std::string& s) { separate(); append_string(s.c_str()); return *this; }
-  JsonWriter& value(const char* s) { separate(); append_string(s); return *this; }
-  JsonWriter& value(bool b) { separate(); text_ += b ? "true" : "false"; return *this; }
-  JsonWriter& value(long long v) { separate(); text_ += std::to_string(v); return *this; }
+  JsonWriter& value(const std::string& s) {
+    separate();
+    append_string(s.c_str());
+    return *this;
+  }
+  JsonWriter& value(const char* s) {
+    separate();
+    append_string(s);
+    return *this;
+  }
+  JsonWriter& value(bool b) {
+    separate();
+    text_ += b ? "true" : "false";
+    return *this;
+  }
+  JsonWriter& value(long long v) {
+    separate();
+    text_ += std::to_string(v);
+    return *this;
+  }
   JsonWriter& value(int v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(unsigned v) { return value(static_cast<long long>(v)); }
   JsonWriter& value(std::size_t v) { return value(static_cast<long long>(v)); }
@@ -39,7 +73,11 @@ class JsonWriter {
     text_ += buffer;
     return *this;
   }
-  JsonWriter& null() { separate(); text_ += "null"; return *this; }
+  JsonWriter& null() {
+    separate();
+    text_ += "null";
+    return *this;
+  }
 
   const std::string& str() const { return text_; }
 

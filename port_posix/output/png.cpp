@@ -56,7 +56,8 @@ std::vector<std::uint8_t> encode_png_rgb(int width, int height, const std::vecto
     z.push_back(static_cast<std::uint8_t>(block >> 8));
     z.push_back(static_cast<std::uint8_t>(~block & 0xFF));
     z.push_back(static_cast<std::uint8_t>((~block >> 8) & 0xFF));
-    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos), raw.begin() + static_cast<std::ptrdiff_t>(pos + block));
+    z.insert(z.end(), raw.begin() + static_cast<std::ptrdiff_t>(pos),
+             raw.begin() + static_cast<std::ptrdiff_t>(pos + block));
     pos += block;
   } while (pos < raw.size());
   std::uint32_t a = 1;

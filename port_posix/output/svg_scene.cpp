@@ -21,11 +21,16 @@ std::string number(double v) {
 std::string escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
@@ -33,8 +38,7 @@ std::string escape(const std::string& text) {
 }  // namespace
 
 void colour_ramp(double t, std::uint8_t rgb[3]) {
-  static const double kStops[5][3] = {
-      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  static const double kStops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   t = std::clamp(t, 0.0, 1.0) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   const double f = t - i;
@@ -61,8 +65,10 @@ std::vector<SvgScene::Segment> contour_segments(int width, int height, const std
           if ((a >= level) == (b >= level)) continue;
           // A -inf corner puts the crossing at the finite corner's side.
           double f = 0.5;
-          if (std::isfinite(a) && std::isfinite(b)) f = (level - a) / (b - a);
-          else f = std::isfinite(a) ? 0.05 : 0.95;
+          if (std::isfinite(a) && std::isfinite(b))
+            f = (level - a) / (b - a);
+          else
+            f = std::isfinite(a) ? 0.05 : 0.95;
           crossings[n++] = {p[e].x + (p[(e + 1) % 4].x - p[e].x) * f, p[e].y + (p[(e + 1) % 4].y - p[e].y) * f};
         }
         if (n == 2) segments.push_back({crossings[0], crossings[1]});
@@ -90,11 +96,12 @@ std::string render_svg(const SvgScene& scene) {
   if (!scene.raster_rgb.empty()) {
     const std::string png = base64_encode(encode_png_rgb(scene.width_cells, scene.height_cells, scene.raster_rgb));
     svg += "<image x=\"0\" y=\"0\" width=\"" + number(scene.width_cells) + "\" height=\"" + number(scene.height_cells) +
-           "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64," + png +
-           "\"/>\n";
+           "\" preserveAspectRatio=\"none\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64," +
+           png + "\"/>\n";
   }
   if (!scene.contours.empty()) {
-    svg += "<path fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.55\" stroke-width=\"" + number(0.9 / scale) + "\" d=\"";
+    svg += "<path fill=\"none\" stroke=\"#ffffff\" stroke-opacity=\"0.55\" stroke-width=\"" + number(0.9 / scale) +
+           "\" d=\"";
     for (const auto& s : scene.contours) {
       svg += "M" + number(s.a.x) + " " + number(s.a.y) + "L" + number(s.b.x) + " " + number(s.b.y);
     }
@@ -102,7 +109,8 @@ std::string render_svg(const SvgScene& scene) {
   }
   for (const auto& line : scene.polylines) {
     if (line.points.empty()) continue;
-    svg += "<polyline fill=\"none\" stroke=\"" + line.colour + "\" stroke-width=\"" + number(std::max(line.width_cells, 1.5 / scale)) +
+    svg += "<polyline fill=\"none\" stroke=\"" + line.colour + "\" stroke-width=\"" +
+           number(std::max(line.width_cells, 1.5 / scale)) +
            "\" stroke-linejoin=\"round\" stroke-linecap=\"round\" points=\"";
     for (const auto& p : line.points) svg += number(p.x) + "," + number(p.y) + " ";
     svg += "\">";
@@ -111,10 +119,11 @@ std::string render_svg(const SvgScene& scene) {
   }
   const double radius = std::max(0.8, 5.0 / scale);
   for (const auto& m : scene.markers) {
-    svg += "<circle cx=\"" + number(m.at.x) + "\" cy=\"" + number(m.at.y) + "\" r=\"" + number(radius) + "\" fill=\"" + m.colour +
-           "\" stroke=\"#000000\" stroke-width=\"" + number(radius * 0.2) + "\"/>\n";
-    svg += "<text x=\"" + number(m.at.x + radius * 1.2) + "\" y=\"" + number(m.at.y - radius * 1.2) + "\" font-size=\"" +
-           number(radius * 2.4) + "\" font-family=\"sans-serif\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"" +
+    svg += "<circle cx=\"" + number(m.at.x) + "\" cy=\"" + number(m.at.y) + "\" r=\"" + number(radius) + "\" fill=\"" +
+           m.colour + "\" stroke=\"#000000\" stroke-width=\"" + number(radius * 0.2) + "\"/>\n";
+    svg += "<text x=\"" + number(m.at.x + radius * 1.2) + "\" y=\"" + number(m.at.y - radius * 1.2) +
+           "\" font-size=\"" + number(radius * 2.4) +
+           "\" font-family=\"sans-serif\" font-weight=\"bold\" fill=\"#000000\" stroke=\"#ffffff\" stroke-width=\"" +
            number(radius * 0.25) + "\" paint-order=\"stroke\">" + escape(m.label) + "</text>\n";
   }
   // Legend line under the map.
@@ -123,8 +132,8 @@ std::string render_svg(const SvgScene& scene) {
   const double font = 12.0 / scale;
   for (const auto& line : scene.polylines) {
     if (line.label.empty()) continue;
-    svg += "<rect x=\"" + number(x) + "\" y=\"" + number(y - font * 0.8) + "\" width=\"" + number(font * 1.5) + "\" height=\"" +
-           number(font * 0.8) + "\" fill=\"" + line.colour + "\"/>";
+    svg += "<rect x=\"" + number(x) + "\" y=\"" + number(y - font * 0.8) + "\" width=\"" + number(font * 1.5) +
+           "\" height=\"" + number(font * 0.8) + "\" fill=\"" + line.colour + "\"/>";
     svg += "<text x=\"" + number(x + font * 1.8) + "\" y=\"" + number(y) + "\" font-size=\"" + number(font) +
            "\" font-family=\"sans-serif\">" + escape(line.label) + "</text>\n";
     x += font * (2.5 + 0.6 * static_cast<double>(line.label.size()));

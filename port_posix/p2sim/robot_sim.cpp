@@ -208,17 +208,17 @@ void RobotSim::handle_open(const Packet& p, std::uint64_t now_us) {
       if (config_.answer_config) {
         PacketWriter w(hal::p2os::packet_type::kConfig);
         w.c_string("Pioneer").c_string(config_.robot->subclass).c_string("SIM").u8(0);
-        w.u16(500).u16(2200).u16(300).u16(2000).u16(500);  // top rot vel, trans vel, rot acc, trans acc, PWM
+        w.u16(500).u16(2200).u16(300).u16(2000).u16(500);      // top rot vel, trans vel, rot acc, trans acc, PWM
         w.c_string(config_.name.c_str()).u8(100).u8(0).u8(0);  // SIP cycle ms, host baud, aux baud
         w.u16(0).u16(1).u8(1);                                 // gripper, front sonar, rear sonar
         w.u16(110).u16(16570).u16(static_cast<std::uint16_t>(config_.watchdog_us / 1000));
-        w.u8(0).u16(0).u16(0).u16(0).u16(0);                   // -, stall PWM, stall count, joystick vel, rot vel
-        w.u16(300).u16(1000).u16(300).u16(300);                // current rot vel, trans vel, rot acc, rot dec
-        w.u16(40).u16(20).u16(0);                              // rotation KP, KV, KI
-        w.u16(300).u16(300);                                   // trans acc, trans dec
-        w.u16(40).u16(30).u16(0);                              // translation KP, KV, KI
+        w.u8(0).u16(0).u16(0).u16(0).u16(0);     // -, stall PWM, stall count, joystick vel, rot vel
+        w.u16(300).u16(1000).u16(300).u16(300);  // current rot vel, trans vel, rot acc, rot dec
+        w.u16(40).u16(20).u16(0);                // rotation KP, KV, KI
+        w.u16(300).u16(300);                     // trans acc, trans dec
+        w.u16(40).u16(30).u16(0);                // translation KP, KV, KI
         w.u8(5).u8(5).u8(0).u8(static_cast<std::uint8_t>(config_.sonar_period_us / 1000));
-        w.u8(0);                                               // autobaud: no baud switching
+        w.u8(0);  // autobaud: no baud switching
         send(w);
       }
       break;
@@ -390,7 +390,9 @@ double RobotSim::cast_ray(double x_m, double y_m, double heading, double off_axi
     if (cx == last_cx && cy == last_cy) continue;
     if (blocked_at(px, py)) {
       const bool x_face = cx != last_cx, y_face = cy != last_cy;
-      const auto wall = [&](int x, int y) { return x < 0 || y < 0 || x >= world_.width || y >= world_.height || world_.is_blocked(x, y); };
+      const auto wall = [&](int x, int y) {
+        return x < 0 || y < 0 || x >= world_.width || y >= world_.height || world_.is_blocked(x, y);
+      };
       const bool exposed_corner = !wall(last_cx, cy) && !wall(cx, last_cy);
       if (exposed_corner || (x_face && y_face)) return std::fabs(off_axis_rad) <= kCornerLobeRad ? d : limit;
       // Angle between the ray and the face normal.
@@ -437,8 +439,10 @@ void RobotSim::fire_sonar(std::uint64_t) {
         mm = config_.sonar_max_range_mm;
       } else if (u < faults.spurious_short_rate + faults.lost_rate + faults.crosstalk_rate) {
         const std::size_t first = array * 8;
-        const std::size_t neighbour = disc == first ? disc + 1 : (disc == first + 7 || unit(rng_) < 0.5 ? disc - 1 : disc + 1);
-        if (neighbour < robot.sonar_count) mm = std::clamp(beam_range_m(neighbour) * 1000.0, 0.0, config_.sonar_max_range_mm);
+        const std::size_t neighbour =
+            disc == first ? disc + 1 : (disc == first + 7 || unit(rng_) < 0.5 ? disc - 1 : disc + 1);
+        if (neighbour < robot.sonar_count)
+          mm = std::clamp(beam_range_m(neighbour) * 1000.0, 0.0, config_.sonar_max_range_mm);
       }
     }
     if (static_cast<int>(disc) == config_.stuck_disc) mm = config_.stuck_range_mm;

@@ -34,7 +34,7 @@ struct SimConfig {
   bool answer_config = false;         // reply to CONFIG #18 (ARIA carries on without)
   std::string name = "safepath-sim";  // SYNC2 name; the class is Pioneer
   const hal::p2os::RobotParams* robot = &hal::p2os::kP2dx;
-  double sonar_noise_mm = 10.0;       // uniform noise on each range
+  double sonar_noise_mm = 10.0;  // uniform noise on each range
   double sonar_max_range_mm = 5000.0;
   double sonar_beam_deg = 30.0;
   std::uint64_t sip_period_us = 100000;
@@ -47,7 +47,7 @@ struct SimConfig {
   double max_rot_deg_s = 500.0;
   std::uint32_t seed = 1;
   SonarFaults sonar_faults{};
-  int stuck_disc = -1;            // a broken transducer for tests: this disc always reads stuck_range_mm
+  int stuck_disc = -1;  // a broken transducer for tests: this disc always reads stuck_range_mm
   double stuck_range_mm = 0.0;
 };
 

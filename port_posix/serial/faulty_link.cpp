@@ -33,7 +33,8 @@ std::string parse_link_faults(const std::string& text, LinkFaultSpec& spec) {
           !parse_number(value.substr(plus + 1), cut.duration_s) || cut.duration_s <= 0) {
         return name + " needs START+DURATION in seconds, e.g. " + name + "=30+2";
       }
-      cut.direction = name == "cut" ? CutDirection::both : (name == "cut-rx" ? CutDirection::from_robot : CutDirection::to_robot);
+      cut.direction =
+          name == "cut" ? CutDirection::both : (name == "cut-rx" ? CutDirection::from_robot : CutDirection::to_robot);
       spec.cuts.push_back(cut);
       continue;
     }
@@ -53,14 +54,16 @@ std::string parse_link_faults(const std::string& text, LinkFaultSpec& spec) {
     } else if (name == "jitter-ms") {
       spec.jitter_ms = v;
     } else if (name == "seed") {
-      if (v > 4294967295.0 || v != static_cast<double>(static_cast<std::uint32_t>(v))) return "link fault seed needs a whole number";
+      if (v > 4294967295.0 || v != static_cast<double>(static_cast<std::uint32_t>(v)))
+        return "link fault seed needs a whole number";
       spec.seed = static_cast<std::uint32_t>(v);
     } else {
       return "unknown link fault '" + name.substr(0, 40) +
              "' (corrupt, drop, dup, burst, delay-ms, jitter-ms, cut, cut-rx, cut-tx, seed)";
     }
   }
-  std::sort(spec.cuts.begin(), spec.cuts.end(), [](const LinkCut& a, const LinkCut& b) { return a.start_s < b.start_s; });
+  std::sort(spec.cuts.begin(), spec.cuts.end(),
+            [](const LinkCut& a, const LinkCut& b) { return a.start_s < b.start_s; });
   return "";
 }
 

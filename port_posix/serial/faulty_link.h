@@ -19,8 +19,8 @@
 namespace safepath::posix {
 
 enum class CutDirection : unsigned char {
-  both,      // nothing either way
-  to_robot,  // the robot hears nothing; SIPs still arrive
+  both,        // nothing either way
+  to_robot,    // the robot hears nothing; SIPs still arrive
   from_robot,  // no SIPs arrive; the robot still hears the client
 };
 
@@ -60,9 +60,9 @@ std::string parse_link_faults(const std::string& text, LinkFaultSpec& spec);
 // What the tap saw around one cut.
 struct CutOutcome {
   LinkCut cut;
-  double last_sip_s = -1.0;         // last valid SIP delivered before the cut ended the flow
-  double first_stop_s = -1.0;       // first E_STOP the client sent after that SIP
-  double link_back_s = -1.0;        // first valid SIP delivered after the cut
+  double last_sip_s = -1.0;           // last valid SIP delivered before the cut ended the flow
+  double first_stop_s = -1.0;         // first E_STOP the client sent after that SIP
+  double link_back_s = -1.0;          // first valid SIP delivered after the cut
   std::uint32_t motion_commands = 0;  // motion commands sent between the last SIP and link_back
 };
 

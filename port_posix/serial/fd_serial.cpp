@@ -74,11 +74,21 @@ hal::SerialResult FdSerialPort::write(const std::uint8_t* data, std::size_t size
 OpenResult open_serial_device(const std::string& path, int baud) {
   speed_t speed;
   switch (baud) {
-    case 9600: speed = B9600; break;
-    case 19200: speed = B19200; break;
-    case 38400: speed = B38400; break;
-    case 57600: speed = B57600; break;
-    case 115200: speed = B115200; break;
+    case 9600:
+      speed = B9600;
+      break;
+    case 19200:
+      speed = B19200;
+      break;
+    case 38400:
+      speed = B38400;
+      break;
+    case 57600:
+      speed = B57600;
+      break;
+    case 115200:
+      speed = B115200;
+      break;
     default: {
       OpenResult r;
       r.error = "unsupported baud rate " + std::to_string(baud) + " (9600, 19200, 38400, 57600, 115200)";

@@ -2,7 +2,8 @@
 
 namespace safepath::posix {
 
-ReopeningPort::ReopeningPort(Opener opener, hal::Clock& clock, OpenResult first) : opener_(std::move(opener)), clock_(clock) {
+ReopeningPort::ReopeningPort(Opener opener, hal::Clock& clock, OpenResult first)
+    : opener_(std::move(opener)), clock_(clock) {
   if (first.fd >= 0) {
     port_ = std::make_unique<FdSerialPort>(first.fd);
   } else {

@@ -33,7 +33,9 @@ namespace {
 class NullPort final : public safepath::hal::SerialPort {
  public:
   safepath::hal::SerialResult read(std::uint8_t*, std::size_t) override { return {}; }
-  safepath::hal::SerialResult write(const std::uint8_t*, std::size_t size) override { return {safepath::hal::SerialStatus::ok, size}; }
+  safepath::hal::SerialResult write(const std::uint8_t*, std::size_t size) override {
+    return {safepath::hal::SerialStatus::ok, size};
+  }
 };
 NullPort g_port;
 safepath::hal::p2os::P2osClient g_client(g_port, safepath::hal::p2os::kP2dx);
@@ -45,12 +47,12 @@ int safepath_freestanding_client_check() {
   return static_cast<int>(g_client.link_state());
 }
 
+#include "core/app/firmware_loop.h"
 #include "core/nav/follower.h"
 #include "core/nav/grid_pose.h"
 #include "core/nav/navigator.h"
-#include "core/nav/proximity_guard.h"
-#include "core/app/firmware_loop.h"
 #include "core/nav/occupancy_grid.h"
+#include "core/nav/proximity_guard.h"
 
 namespace {
 safepath::Navigator<24, 24> g_navigator;
@@ -64,8 +66,8 @@ int safepath_freestanding_navigator_check() {
   return static_cast<int>(g_navigator.tick(in).state);
 }
 
-#include "port_posix/explore/grid_explorer.h"
 #include "core/app/firmware_config.h"
+#include "port_posix/explore/grid_explorer.h"
 
 namespace {
 // The firmware's own configurations (compact planners, fixed-point and

@@ -1,15 +1,14 @@
 // Planning must not touch the heap: global operator new (and, outside the
 // sanitizer build, malloc) are replaced by counting versions.
-#include "tests/support/catch.h"
-
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
-#include "port_posix/explore/grid_explorer.h"
 #include "core/nav/navigator.h"
 #include "core/plan/planner.h"
+#include "port_posix/explore/grid_explorer.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -116,7 +115,8 @@ TEST_CASE("On-line decisions (observe, re-plan, step) allocate nothing", "[core]
     for (int dy = -10; dy <= 10; ++dy)
       for (int dx = -10; dx <= 10; ++dx) {
         const Cell c{position.x + dx, position.y + dy};
-        if (c.x >= 0 && c.y >= 0 && c.x < 100 && c.y < 100 && dx * dx + dy * dy <= 100) readings[n++] = {c, world.is_blocked(c.x, c.y)};
+        if (c.x >= 0 && c.y >= 0 && c.x < 100 && c.y < 100 && dx * dx + dy * dy <= 100)
+          readings[n++] = {c, world.is_blocked(c.x, c.y)};
       }
     g_allocations = 0;
     g_counting = true;
@@ -147,7 +147,8 @@ TEST_CASE("Navigator ticks (map, plan, follow) allocate nothing", "[core][alloca
   static SonarReading readings[16];
   long allocations = 0;
   for (int tick = 0; tick < 50; ++tick) {
-    for (int d = 0; d < 16; ++d) readings[d] = {static_cast<std::uint8_t>(d), static_cast<std::uint16_t>(600 + 40 * d), 0, true};
+    for (int d = 0; d < 16; ++d)
+      readings[d] = {static_cast<std::uint8_t>(d), static_cast<std::uint16_t>(600 + 40 * d), 0, true};
     NavigatorInput in;
     in.link_up = true;
     in.drive.odometry.x_mm = 20.0 * tick;

@@ -27,12 +27,12 @@ class FuzzInput {
 };
 
 // Aborts with a message when an invariant breaks (libFuzzer saves the input).
-#define SAFEPATH_FUZZ_CHECK(condition)                                                       \
-  do {                                                                                       \
-    if (!(condition)) {                                                                      \
-      __builtin_printf("invariant broken: %s (%s:%d)\n", #condition, __FILE__, __LINE__);    \
-      __builtin_trap();                                                                      \
-    }                                                                                        \
+#define SAFEPATH_FUZZ_CHECK(condition)                                                    \
+  do {                                                                                    \
+    if (!(condition)) {                                                                   \
+      __builtin_printf("invariant broken: %s (%s:%d)\n", #condition, __FILE__, __LINE__); \
+      __builtin_trap();                                                                   \
+    }                                                                                     \
   } while (0)
 
 }  // namespace safepath::fuzz

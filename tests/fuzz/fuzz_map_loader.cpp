@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     SAFEPATH_FUZZ_CHECK(r.map.blocked.size() == static_cast<std::size_t>(r.map.width) * r.map.height);
   } else {
     SAFEPATH_FUZZ_CHECK(!r.error.empty() && r.error.size() < 400);
-    for (char c : r.error) SAFEPATH_FUZZ_CHECK(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F);
+    for (char c : r.error)
+      SAFEPATH_FUZZ_CHECK(static_cast<unsigned char>(c) >= 0x20 && static_cast<unsigned char>(c) < 0x7F);
   }
   return 0;
 }

@@ -43,7 +43,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     for (std::uint8_t b : sim.outgoing()) {
       const auto r = parser.feed(b, now);
-      SAFEPATH_FUZZ_CHECK(r != hal::p2os::PacketParser::Result::bad_checksum && r != hal::p2os::PacketParser::Result::bad_count);
+      SAFEPATH_FUZZ_CHECK(r != hal::p2os::PacketParser::Result::bad_checksum &&
+                          r != hal::p2os::PacketParser::Result::bad_count);
     }
     sim.outgoing().clear();
   }

@@ -1,11 +1,10 @@
 // The client's side of the handshake against a scripted robot.
-#include "tests/support/catch.h"
-
 #include <vector>
 
 #include "hal/p2os/client.h"
 #include "hal/p2os/commands.h"
 #include "port_posix/serial/memory_serial.h"
+#include "tests/support/catch.h"
 #include "tests/support/scripted_robot.h"
 
 using namespace safepath;
@@ -88,7 +87,7 @@ TEST_CASE("Client handshake: no reply within 1 s restarts at SYNC0, a SIP during
   CHECK(sent[0].type == command::kClose);
   std::int32_t arg = 0;
   CHECK(sent[0].int_argument(arg));  // CLOSE with an argument, never a bare SYNC2
-  client.service(1500000);              // after the pause: the handshake starts over
+  client.service(1500000);           // after the pause: the handshake starts over
   sent = sent_by_client(link);
   REQUIRE(sent.size() == 1);
   CHECK(sent[0].type == 0);
@@ -106,8 +105,10 @@ void connect_scripted(posix::MemorySerialPair& link, P2osClient& client, std::ui
 
 }  // namespace
 
-TEST_CASE("An odometry step faster than the robot can drive is discarded and stops the robot, and repeated jumps refuse the robot",
-          "[hal][p2os][client]") {
+TEST_CASE(
+    "An odometry step faster than the robot can drive is discarded and stops the robot, and repeated jumps refuse the "
+    "robot",
+    "[hal][p2os][client]") {
   posix::MemorySerialPair link;
   P2osClient client(link.a, kP2dx);
   std::uint64_t now = 0;

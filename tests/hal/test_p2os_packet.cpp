@@ -1,6 +1,4 @@
 // P2OS framing against byte vectors a stock ARIA client sent and accepted (README, "The P2OS link").
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <vector>
 
@@ -8,6 +6,7 @@
 #include "hal/p2os/packet.h"
 #include "hal/p2os/robot_params.h"
 #include "hal/p2os/sip.h"
+#include "tests/support/catch.h"
 
 using namespace safepath::hal::p2os;
 
@@ -53,13 +52,14 @@ TEST_CASE("Command packets match the bytes a stock ARIA client sends", "[hal][p2
 TEST_CASE("The SYNC2 reply with name, class and subclass", "[hal][p2os]") {
   PacketWriter w(packet_type::kSync2);
   w.c_string("MyP2").c_string("Pioneer").c_string("p2dx");
-  CHECK(bytes_of(w) == Bytes{0xFA, 0xFB, 0x15, 0x02, 0x4D, 0x79, 0x50, 0x32, 0x00, 0x50, 0x69, 0x6F, 0x6E, 0x65,
-                             0x65, 0x72, 0x00, 0x70, 0x32, 0x64, 0x78, 0x00, 0x19, 0x83});
+  CHECK(bytes_of(w) == Bytes{0xFA, 0xFB, 0x15, 0x02, 0x4D, 0x79, 0x50, 0x32, 0x00, 0x50, 0x69, 0x6F,
+                             0x6E, 0x65, 0x65, 0x72, 0x00, 0x70, 0x32, 0x64, 0x78, 0x00, 0x19, 0x83});
 }
 
 TEST_CASE("The SIP recorded from ARIA's fake robot decodes to the documented values", "[hal][p2os]") {
-  const Bytes sip_bytes = {0xFA, 0xFB, 0x21, 0x32, 0xA6, 0x04, 0xAD, 0x7D, 0x00, 0x04, 0x00, 0x00, 0x00, 0x00, 0x7D, 0x00, 0x00, 0x00,
-                           0x00, 0x1F, 0x00, 0x00, 0x02, 0x03, 0xDD, 0x15, 0x04, 0xA9, 0x0B, 0x00, 0x00, 0x00, 0x00, 0x00, 0x99, 0xBE};
+  const Bytes sip_bytes = {0xFA, 0xFB, 0x21, 0x32, 0xA6, 0x04, 0xAD, 0x7D, 0x00, 0x04, 0x00, 0x00,
+                           0x00, 0x00, 0x7D, 0x00, 0x00, 0x00, 0x00, 0x1F, 0x00, 0x00, 0x02, 0x03,
+                           0xDD, 0x15, 0x04, 0xA9, 0x0B, 0x00, 0x00, 0x00, 0x00, 0x00, 0x99, 0xBE};
   PacketParser parser;
   const auto packets = parse_all(sip_bytes, parser);
   REQUIRE(packets.size() == 1);
@@ -86,7 +86,7 @@ TEST_CASE("The SIP recorded from ARIA's fake robot decodes to the documented val
 
 TEST_CASE("The parser resynchronises after garbage and drops bad checksums", "[hal][p2os]") {
   Bytes stream = {0x00, 0xFA, 0x00, 0xFB, 0xFA, 0xFA, 0xFB, 0x03, 0x00, 0x00, 0x00};  // junk, then SYNC0 after FA FA
-  const Bytes bad = {0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xFA, 0x00, 0x05, 0x3C};         // VEL with a wrong checksum
+  const Bytes bad = {0xFA, 0xFB, 0x06, 0x0B, 0x3B, 0xFA, 0x00, 0x05, 0x3C};           // VEL with a wrong checksum
   stream.insert(stream.end(), bad.begin(), bad.end());
   const Bytes vel = command_with(command::kVel, 250);
   stream.insert(stream.end(), vel.begin(), vel.end());
@@ -124,8 +124,8 @@ TEST_CASE("Odometry unwraps the 15-bit position wrap-around", "[hal][p2os]") {
   odo.update(sip);
   sip.x_raw = 32760;  // +60
   odo.update(sip);
-  sip.x_raw = 20;     // wrapped: +28
-  sip.theta_raw = 10; // wrapped heading: +106
+  sip.x_raw = 20;      // wrapped: +28
+  sip.theta_raw = 10;  // wrapped heading: +106
   odo.update(sip);
   sip.x_raw = 32750;  // back across: -38
   odo.update(sip);

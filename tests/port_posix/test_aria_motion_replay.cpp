@@ -2,8 +2,6 @@
 // reconnects), replayed into the simulator at their own times: the robot
 // must react as a Pioneer does (turn to the heading, drive the distance)
 // and every connection must get its first SIP within 0.5 s of its OPEN.
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -12,6 +10,7 @@
 #include "hal/p2os/commands.h"
 #include "port_posix/maps/map_generators.h"
 #include "port_posix/p2sim/robot_sim.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 using namespace safepath::posix;
@@ -109,7 +108,9 @@ std::vector<double> replay(const std::string& name, Check check) {
 
 // True when event i is the first one at or after t_s whose command is cmd.
 bool starts(const std::vector<Event>& events, std::size_t i, double t_s, std::uint8_t cmd) {
-  const auto is_cmd_after = [&](std::size_t k) { return !events[k].raw.empty() && events[k].raw[0] == cmd && events[k].t_s >= t_s - 0.005; };
+  const auto is_cmd_after = [&](std::size_t k) {
+    return !events[k].raw.empty() && events[k].raw[0] == cmd && events[k].t_s >= t_s - 0.005;
+  };
   if (!is_cmd_after(i)) return false;
   for (std::size_t k = 0; k < i; ++k)
     if (is_cmd_after(k)) return false;
@@ -118,7 +119,8 @@ bool starts(const std::vector<Event>& events, std::size_t i, double t_s, std::ui
 
 }  // namespace
 
-TEST_CASE("ARIA's each-motion-command stream: HEAD turns to the heading, MOVE drives the distance", "[posix][sim][aria]") {
+TEST_CASE("ARIA's each-motion-command stream: HEAD turns to the heading, MOVE drives the distance",
+          "[posix][sim][aria]") {
   namespace cmd = hal::p2os::command;
   int checked = 0;
   double move_start_mm = 0;
@@ -151,7 +153,8 @@ TEST_CASE("ARIA's moveCommandTest: MOVE 500 then MOVE 2000 drive those distances
     if (starts(ev, i, 2.0, cmd::kMove)) before = sim.pose();
     if (starts(ev, i, 7.0, cmd::kMove) || starts(ev, i, 17.0, cmd::kMove)) {
       const double expected_mm = ev[i].t_s < 10 ? 500.0 : 2000.0;
-      CHECK(std::hypot(sim.pose().x_m - before.x_m, sim.pose().y_m - before.y_m) * 1000.0 == Approx(expected_mm).margin(10.0));
+      CHECK(std::hypot(sim.pose().x_m - before.x_m, sim.pose().y_m - before.y_m) * 1000.0 ==
+            Approx(expected_mm).margin(10.0));
       CHECK(sim.speed_mm_s() == Approx(0.0).margin(1.0));
       before = sim.pose();
       ++checked;
@@ -184,10 +187,11 @@ TEST_CASE("ARIA's vel2Test and wander: HEAD setpoints are reached before the cli
     }
   });
   double last_setpoint = 0;
-  const auto delays = replay("goto-action-heading.txt", [&](std::size_t i, const std::vector<Event>& ev, RobotSim& sim) {
-    (void)sim;
-    if (!ev[i].raw.empty() && ev[i].raw[0] == cmd::kHead) last_setpoint = argument_of(ev[i]);
-  });
+  const auto delays =
+      replay("goto-action-heading.txt", [&](std::size_t i, const std::vector<Event>& ev, RobotSim& sim) {
+        (void)sim;
+        if (!ev[i].raw.empty() && ev[i].raw[0] == cmd::kHead) last_setpoint = argument_of(ev[i]);
+      });
   CHECK(checked == 4);
   CHECK(last_setpoint != 0);
   REQUIRE(delays.size() == 1);

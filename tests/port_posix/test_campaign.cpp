@@ -1,15 +1,15 @@
 // The closed-loop campaign's suite and summary (safepath eval).
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <set>
 
 #include "port_posix/campaign/campaign.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 using namespace safepath::posix;
 
-TEST_CASE("Campaign suite: the office and six families, 30 pairs at least 5 m apart on free cells", "[posix][campaign]") {
+TEST_CASE("Campaign suite: the office and six families, 30 pairs at least 5 m apart on free cells",
+          "[posix][campaign]") {
   const CampaignSuite suite = campaign_suite(SAFEPATH_WORLDS_DIR "/office.map");
   std::set<std::string> families;
   for (const auto& w : suite.worlds) families.insert(w.family);
@@ -40,11 +40,13 @@ TEST_CASE("Campaign holdout: another suite seed draws other worlds and pairs by 
   REQUIRE(holdout.pairs.size() >= 30);
   REQUIRE(holdout.worlds.size() == fixed.worlds.size());
   std::size_t different_worlds = 0;
-  for (std::size_t w = 1; w < fixed.worlds.size(); ++w) different_worlds += fixed.worlds[w].map.blocked != holdout.worlds[w].map.blocked;
+  for (std::size_t w = 1; w < fixed.worlds.size(); ++w)
+    different_worlds += fixed.worlds[w].map.blocked != holdout.worlds[w].map.blocked;
   CHECK(different_worlds == fixed.worlds.size() - 1);  // every generated world differs; the office is the same
   std::size_t different_pairs = 0;
   for (std::size_t k = 0; k < 30; ++k)
-    different_pairs += fixed.pairs[k].start.x != holdout.pairs[k].start.x || fixed.pairs[k].goal.y != holdout.pairs[k].goal.y;
+    different_pairs +=
+        fixed.pairs[k].start.x != holdout.pairs[k].start.x || fixed.pairs[k].goal.y != holdout.pairs[k].goal.y;
   CHECK(different_pairs >= 25);
   for (const CampaignPair& p : holdout.pairs) {
     const GridMap& m = holdout.worlds[p.world].map;
@@ -54,7 +56,8 @@ TEST_CASE("Campaign holdout: another suite seed draws other worlds and pairs by 
   }
 }
 
-TEST_CASE("Campaign summary: round trips, contacts, the median back/there ratio and the worst clearance", "[posix][campaign]") {
+TEST_CASE("Campaign summary: round trips, contacts, the median back/there ratio and the worst clearance",
+          "[posix][campaign]") {
   const auto run = [](const char* status, double there_s, double back_s, unsigned collisions, double clearance_m) {
     CampaignRun r;
     r.report.status = status;

@@ -1,15 +1,14 @@
 // On-line planning in unknown worlds: the HNN never meets a local maximum in
 // any decision, reaches every reachable goal, reports unreachable ones, and
 // never collides; D* Lite, the baseline, agrees with Dijkstra.
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <random>
 
 #include "port_posix/baselines/dstar_lite.h"
-#include "port_posix/explore/explore_scene.h"
 #include "port_posix/explore/exploration.h"
+#include "port_posix/explore/explore_scene.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 #include "tests/support/oracle.h"
 
 using namespace safepath;
@@ -21,12 +20,18 @@ constexpr int kSize = 40;
 
 GridMap world_for(std::uint32_t seed) {
   switch (seed % 6) {
-    case 0: return random_blocks_map(kSize, kSize, 0.12 + 0.04 * (seed % 4), seed);
-    case 1: return maze_map(kSize, kSize, 2 + static_cast<int>(seed % 2), seed);
-    case 2: return rooms_map(kSize, kSize, 8, 2, seed);
-    case 3: return u_traps_map(kSize, kSize, 4 + static_cast<int>(seed % 4), seed);
-    case 4: return spiral_map(kSize, kSize, 2 + static_cast<int>(seed % 2), seed);
-    default: return random_rectangles_map(kSize, kSize, 14, 8, seed);
+    case 0:
+      return random_blocks_map(kSize, kSize, 0.12 + 0.04 * (seed % 4), seed);
+    case 1:
+      return maze_map(kSize, kSize, 2 + static_cast<int>(seed % 2), seed);
+    case 2:
+      return rooms_map(kSize, kSize, 8, 2, seed);
+    case 3:
+      return u_traps_map(kSize, kSize, 4 + static_cast<int>(seed % 4), seed);
+    case 4:
+      return spiral_map(kSize, kSize, 2 + static_cast<int>(seed % 2), seed);
+    default:
+      return random_rectangles_map(kSize, kSize, 14, 8, seed);
   }
 }
 
@@ -84,7 +89,7 @@ TEST_CASE("Exploration: no local maximum in any decision, goal reached iff reach
 TEST_CASE("Line-of-sight sensing: a wall hides what is behind it, disc sensing does not", "[posix][explore]") {
   GridMap world = random_blocks_map(21, 21, 0.0, 1);
   for (int y = 0; y < 21; ++y) world.blocked[static_cast<std::size_t>(y) * 21 + 12] = 1;  // wall at x = 12
-  world.blocked[static_cast<std::size_t>(10) * 21 + 15] = 1;                               // hidden obstacle
+  world.blocked[static_cast<std::size_t>(10) * 21 + 15] = 1;                              // hidden obstacle
   GridSensor los(world, 10.0, SenseMode::line_of_sight);
   GridSensor disc(world, 10.0, SenseMode::disc);
   const auto seen = [](const std::vector<CellObservation>& obs, Cell c) {
@@ -94,10 +99,10 @@ TEST_CASE("Line-of-sight sensing: a wall hides what is behind it, disc sensing d
   };
   const Cell robot{5, 10};
   const auto& a = los.sense(robot);
-  CHECK(seen(a, Cell{12, 10}));   // the wall itself
+  CHECK(seen(a, Cell{12, 10}));  // the wall itself
   CHECK_FALSE(seen(a, Cell{15, 10}));
   CHECK_FALSE(seen(a, Cell{14, 10}));
-  CHECK(seen(a, Cell{5, 0}));     // radius 10 straight up
+  CHECK(seen(a, Cell{5, 0}));         // radius 10 straight up
   CHECK_FALSE(seen(a, Cell{12, 2}));  // distance sqrt(49 + 64) > 10
   const auto& b = disc.sense(robot);
   CHECK(seen(b, Cell{15, 10}));

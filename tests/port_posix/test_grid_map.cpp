@@ -1,9 +1,8 @@
-#include "tests/support/catch.h"
-
 #include <random>
 #include <string>
 
 #include "port_posix/maps/grid_map.h"
+#include "tests/support/catch.h"
 
 using namespace safepath::posix;
 
@@ -85,9 +84,9 @@ TEST_CASE("PGM maps, ASCII and binary, dark pixels blocked by a threshold", "[po
   const auto w = parse_map_text(wide, MapLoadOptions{});
   REQUIRE(w.ok);
   CHECK_FALSE(w.map.is_blocked(0, 0));
-  CHECK_FALSE(parse_map_text("P5 2 2 255\n\x01", o).ok);        // truncated raster
-  CHECK_FALSE(parse_map_text("P2 2 1 255\n0 300\n", o).ok);     // above maxval
-  CHECK_FALSE(parse_map_text("P2 2 1 255\n0\n", o).ok);         // missing pixel
+  CHECK_FALSE(parse_map_text("P5 2 2 255\n\x01", o).ok);     // truncated raster
+  CHECK_FALSE(parse_map_text("P2 2 1 255\n0 300\n", o).ok);  // above maxval
+  CHECK_FALSE(parse_map_text("P2 2 1 255\n0\n", o).ok);      // missing pixel
 }
 
 TEST_CASE("Random and mutated map files never crash the loader", "[posix][maps][fuzz]") {
@@ -100,9 +99,15 @@ TEST_CASE("Random and mutated map files never crash the loader", "[posix][maps][
     for (int e = 0; e < edits && !text.empty(); ++e) {
       const std::size_t at = rng() % text.size();
       switch (rng() % 3) {
-        case 0: text[at] = static_cast<char>(rng() % 256); break;
-        case 1: text.erase(at, 1 + rng() % 3); break;
-        default: text.insert(at, 1, static_cast<char>("0123456789 \n.@P#-"[rng() % 18])); break;
+        case 0:
+          text[at] = static_cast<char>(rng() % 256);
+          break;
+        case 1:
+          text.erase(at, 1 + rng() % 3);
+          break;
+        default:
+          text.insert(at, 1, static_cast<char>("0123456789 \n.@P#-"[rng() % 18]));
+          break;
       }
     }
     const auto r = parse_map_text(text, MapLoadOptions{});

@@ -1,13 +1,11 @@
 // The simulated Pioneer against the portable client, and against the
 // command streams a stock ARIA client really sent.
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <deque>
-#include <tuple>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "hal/p2os/client.h"
@@ -15,6 +13,7 @@
 #include "port_posix/maps/map_generators.h"
 #include "port_posix/p2sim/robot_sim.h"
 #include "port_posix/serial/memory_serial.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 using namespace safepath::posix;
@@ -55,7 +54,8 @@ struct Rig {
     }
   }
   void run_for(std::uint64_t duration_us, std::uint64_t step_us = 10000) {
-    run_for(duration_us, [](const std::deque<std::uint8_t>&) {}, step_us);
+    run_for(
+        duration_us, [](const std::deque<std::uint8_t>&) {}, step_us);
   }
 };
 
@@ -91,7 +91,8 @@ std::vector<TranscriptLine> read_transcript(const std::string& name) {
     TranscriptLine t;
     t.t = std::stod(line.substr(1));
     const std::string hex = line.substr(raw_at + 4, line.find(' ', raw_at) - raw_at - 4);
-    for (std::size_t i = 0; i + 1 < hex.size(); i += 2) t.raw.push_back(static_cast<std::uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
+    for (std::size_t i = 0; i + 1 < hex.size(); i += 2)
+      t.raw.push_back(static_cast<std::uint8_t>(std::stoi(hex.substr(i, 2), nullptr, 16)));
     lines.push_back(t);
   }
   return lines;
@@ -135,7 +136,8 @@ TEST_CASE("Driving through the client moves the simulated robot, odometry follow
   CHECK(rig.sim.contacts() == 0);
 }
 
-TEST_CASE("Simulator watchdog stops the robot after 2 s of silence, the client reports a lost link", "[posix][sim][p2os]") {
+TEST_CASE("Simulator watchdog stops the robot after 2 s of silence, the client reports a lost link",
+          "[posix][sim][p2os]") {
   Rig rig;
   rig.client.open(0);
   rig.run_for(1000000);
@@ -196,15 +198,22 @@ TEST_CASE("Handshake quirks: bare ID 0 restarts, ID 2 with an argument is CLOSE,
 }
 
 TEST_CASE("Replaying stock ARIA command streams: each step is answered as the notes say", "[posix][sim][aria]") {
-  const char* transcripts[] = {"connect-with-config-answer.txt", "every-10th-sip-bad-checksum.txt", "log-sip-data.txt",
-                               "serial-pty-with-autobaud.txt",   "simple-motion-commands.txt",      "sips-stop.txt",
-                               "sonar-test.txt",                 "wander.txt",                      "unknown-subclass.txt",
+  const char* transcripts[] = {"connect-with-config-answer.txt",
+                               "every-10th-sip-bad-checksum.txt",
+                               "log-sip-data.txt",
+                               "serial-pty-with-autobaud.txt",
+                               "simple-motion-commands.txt",
+                               "sips-stop.txt",
+                               "sonar-test.txt",
+                               "wander.txt",
+                               "unknown-subclass.txt",
                                "sync0-answered-by-sip.txt"};
   for (const char* name : transcripts) {
     INFO(name);
     const GridMap world = open_room();
     SimConfig config;
-    config.answer_config = std::string(name).find("config") != std::string::npos || std::string(name).find("autobaud") != std::string::npos;
+    config.answer_config = std::string(name).find("config") != std::string::npos ||
+                           std::string(name).find("autobaud") != std::string::npos;
     RobotSim sim(world, config, {5, 5, 0});
     const auto lines = read_transcript(name);
     REQUIRE(lines.size() >= 5);
@@ -275,8 +284,10 @@ bool is_motion(const hal::p2os::Packet& p) {
 
 }  // namespace
 
-TEST_CASE("One-way link loss: the client sends E_STOP within 0.5 s of the last SIP, never PULSE or motion while down, "
-          "and drives again only after a SIP shows the robot standing", "[posix][sim][p2os][link]") {
+TEST_CASE(
+    "One-way link loss: the client sends E_STOP within 0.5 s of the last SIP, never PULSE or motion while down, "
+    "and drives again only after a SIP shows the robot standing",
+    "[posix][sim][p2os][link]") {
   namespace cmd = hal::p2os::command;
   Rig rig;
   rig.client.open(0);
@@ -301,7 +312,7 @@ TEST_CASE("One-way link loss: the client sends E_STOP within 0.5 s of the last S
     rig.link.a_to_b->clear();
     rig.sim.receive(in.data(), in.size(), rig.now_us);
     rig.sim.advance(rig.now_us);
-    rig.sim.outgoing().clear();  // the cut
+    rig.sim.outgoing().clear();                          // the cut
     if (step % 10 == 0) rig.client.service(rig.now_us);  // the firmware's 0.1 s tick
     if (standing_us == 0 && rig.sim.speed_mm_s() == 0.0 && rig.sim.turn_rate_deg_s() == 0.0) standing_us = rig.now_us;
   }
@@ -356,7 +367,8 @@ TEST_CASE("While SIPs show the robot still moving, the client keeps stopping it 
   CHECK(rig.client.link_state() == hal::p2os::LinkState::connected);
 }
 
-TEST_CASE("After 2 s without SIPs the client handshakes again, with E_STOP before each SYNC0", "[posix][sim][p2os][link]") {
+TEST_CASE("After 2 s without SIPs the client handshakes again, with E_STOP before each SYNC0",
+          "[posix][sim][p2os][link]") {
   namespace cmd = hal::p2os::command;
   Rig rig;
   rig.client.open(0);

@@ -18,11 +18,11 @@ struct PlannerCase {
   const std::uint8_t* blocked_bits;  // 100 x 100 cells, row-major, bit (i % 8) of byte i / 8
   Cell start;
   Cell goal;
-  std::uint32_t sweeps;               // 0: until converged
+  std::uint32_t sweeps;  // 0: until converged
   PlanStatus status;
   std::uint32_t sweeps_run;
   std::uint16_t path_size;
-  const std::uint8_t* path_xy;        // x, y per path cell
+  const std::uint8_t* path_xy;  // x, y per path cell
 };
 
 struct RecordedReading {
@@ -33,7 +33,7 @@ struct RecordedReading {
 
 struct RecordedTick {
   std::uint32_t time_us;
-  std::uint32_t robot_offset;   // bytes the robot sent since the previous tick
+  std::uint32_t robot_offset;  // bytes the robot sent since the previous tick
   std::uint16_t robot_count;
   std::uint32_t client_offset;  // bytes the client wrote during this tick
   std::uint16_t client_count;

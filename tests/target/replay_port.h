@@ -25,7 +25,10 @@ class ReplayPort final : public hal::SerialPort {
     }
     return true;
   }
-  void clear_written() { written_count_ = 0; overflowed_ = false; }
+  void clear_written() {
+    written_count_ = 0;
+    overflowed_ = false;
+  }
   const std::uint8_t* written() const { return written_; }
   std::size_t written_count() const { return written_count_; }
   bool written_overflowed() const { return overflowed_; }

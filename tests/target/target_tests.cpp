@@ -27,8 +27,8 @@
 #include "toolchain/startup/semihosting.h"
 
 using namespace safepath;
-using safepath::board::instructions_elapsed;
 using safepath::board::instruction_counter_start;
+using safepath::board::instructions_elapsed;
 namespace golden = safepath::target::data;
 
 namespace {

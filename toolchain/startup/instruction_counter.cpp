@@ -11,7 +11,7 @@ struct SysTickRegisters {
 };
 SysTickRegisters& systick() { return *reinterpret_cast<SysTickRegisters*>(0xE000E010u); }
 
-constexpr std::uint32_t kReload = 0x00FFFFFFu;        // 24-bit down-counter
+constexpr std::uint32_t kReload = 0x00FFFFFFu;       // 24-bit down-counter
 constexpr std::uint32_t kInstructionsPerCount = 40;  // mps2: 25 MHz SysTick clock, 1 GHz virtual cpu
 volatile std::uint64_t g_wraps = 0;
 

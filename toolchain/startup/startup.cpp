@@ -84,15 +84,18 @@ using Vector = void (*)();
 extern "C" __attribute__((section(".isr_vector"), used)) const Vector g_vector_table[16] = {
     reinterpret_cast<Vector>(_estack),
     Reset_Handler,
-    Default_Handler,    // NMI
+    Default_Handler,  // NMI
     HardFault_Handler,
     HardFault_Handler,  // MemManage (escalates on ARMv6-M)
     HardFault_Handler,  // BusFault
     HardFault_Handler,  // UsageFault
-    nullptr, nullptr, nullptr, nullptr,
-    Default_Handler,    // SVCall
-    Default_Handler,    // DebugMonitor
     nullptr,
-    Default_Handler,    // PendSV
+    nullptr,
+    nullptr,
+    nullptr,
+    Default_Handler,  // SVCall
+    Default_Handler,  // DebugMonitor
+    nullptr,
+    Default_Handler,  // PendSV
     SysTick_Handler,
 };

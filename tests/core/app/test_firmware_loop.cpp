@@ -3,8 +3,6 @@
 // objects behind hal::RobotLink, hal::Sonar and hal::Drive, called through
 // the interfaces (the loop's default template arguments). It proves the
 // seam: nothing in the loop needs P2OS.
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -13,6 +11,7 @@
 #include "core/app/firmware_loop.h"
 #include "core/nav/grid_pose.h"
 #include "core/nav/navigator.h"
+#include "tests/support/catch.h"
 
 namespace {
 
@@ -123,8 +122,8 @@ class WiredSonar final : public hal::Sonar {
                                               sensor.y_m + range_m * std::sin(sensor.heading_rad))) {
         range_m += 0.01;
       }
-      out[count++] = SonarReading{static_cast<std::uint8_t>(d), static_cast<std::uint16_t>(std::lround(range_m * 1000.0)),
-                                  world_.time_us, true};
+      out[count++] = SonarReading{static_cast<std::uint8_t>(d),
+                                  static_cast<std::uint16_t>(std::lround(range_m * 1000.0)), world_.time_us, true};
     }
     return hal::SonarStatus::ok;
   }
@@ -134,7 +133,8 @@ class WiredSonar final : public hal::Sonar {
     const double heading_deg = -150.0 + 300.0 * static_cast<double>(disc) / (kDiscs - 1);
     const double a = heading_deg * kPiValue / 180.0;
     return SonarMount{static_cast<std::int16_t>(std::lround(200.0 * std::cos(a))),
-                      static_cast<std::int16_t>(std::lround(200.0 * std::sin(a))), static_cast<std::int16_t>(heading_deg)};
+                      static_cast<std::int16_t>(std::lround(200.0 * std::sin(a))),
+                      static_cast<std::int16_t>(heading_deg)};
   }
   static constexpr std::size_t kDiscs = 12;
   mutable int mount_calls = 0;
@@ -185,7 +185,7 @@ TEST_CASE("Firmware loop drives a directly wired robot through the HAL interface
   REQUIRE(loop.configure(config) == ParamCheck::ok);
   loop.start(0, world.origin);
   CHECK(sonar.mount_calls == static_cast<int>(WiredSonar::kDiscs));  // the geometry is read once, at start
-  loop.set_goal(Cell{34, 24});  // beyond the wall, through the gap
+  loop.set_goal(Cell{34, 24});                                       // beyond the wall, through the gap
 
   const double radius_m = config.robot_radius_mm * 1e-3;
   double closest_m = 1e9;
@@ -210,7 +210,7 @@ TEST_CASE("Firmware loop drives a directly wired robot through the HAL interface
   CHECK(end == NavigatorState::arrived);
   const GridPose at = world.pose();
   CHECK(std::hypot(at.x_m - 3.45, at.y_m - 2.45) < 0.3);
-  CHECK(closest_m > 0.0);  // never a contact
+  CHECK(closest_m > 0.0);         // never a contact
   CHECK(link.services >= 2 * 3);  // before and after each decision
 
   loop.shutdown(now_us + app::kTickPeriodUs);

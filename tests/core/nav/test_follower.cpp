@@ -1,8 +1,7 @@
-#include "tests/support/catch.h"
-
 #include <cmath>
 
 #include "core/nav/follower.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 
@@ -17,7 +16,8 @@ TEST_CASE("Follower: forward speed proportional to the free distance ahead, neve
   CHECK(at(1000) == 250);
 }
 
-TEST_CASE("Follower: turns in place when the heading error is large, and steers towards the target", "[core][follower]") {
+TEST_CASE("Follower: turns in place when the heading error is large, and steers towards the target",
+          "[core][follower]") {
   const FollowerConfig c;
   // Target straight "up" the map (-y) from a robot facing +x: a left turn (counter-clockwise).
   const auto left = follow(GridPose{1.0, 1.0, 0.0}, 1.0, 0.0, 1.0, -3.0, 3000, c);

@@ -1,12 +1,11 @@
 // Angles and frames of the map pose.
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <random>
 
 #include "core/nav/grid_pose.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 

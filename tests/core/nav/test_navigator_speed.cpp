@@ -2,9 +2,8 @@
 // at once but grows by at most free_growth_mm per reading, so a single
 // no-echo reading cannot release full speed; and driving consumes it until
 // the next reading.
-#include "tests/support/catch.h"
-
 #include "core/nav/navigator.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 
@@ -28,7 +27,8 @@ NavigatorInput start_with_one_disc(const SonarReading& reading) {
 }
 }  // namespace
 
-TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most the bound", "[core][navigator][speed]") {
+TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most the bound",
+          "[core][navigator][speed]") {
   const NavigatorConfig config;
   SonarReading reading{0, 600, 0, true};
   NavigatorInput in = start_with_one_disc(reading);
@@ -79,7 +79,8 @@ TEST_CASE("Speed law: driving consumes a disc's free distance until its next rea
   in.now_us += 100000;
   const NavigatorOutput out = g_speed_navigator.tick(in);
   CHECK(g_speed_navigator.free_ahead_mm() == Approx(700.0));
-  CHECK(out.translation_mm_s <= config.follower.free_distance_gain_per_s * (700.0 - config.follower.stop_margin_mm) + 1.0);
+  CHECK(out.translation_mm_s <=
+        config.follower.free_distance_gain_per_s * (700.0 - config.follower.stop_margin_mm) + 1.0);
   // The next reading sets it again.
   in.reading_count = 1;
   reading.range_mm = 650;

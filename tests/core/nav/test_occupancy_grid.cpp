@@ -1,10 +1,9 @@
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "core/nav/occupancy_grid.h"
+#include "tests/support/catch.h"
 
 using safepath::Evidence;
 using safepath::HimmGrid;
@@ -184,7 +183,8 @@ TEST_CASE("HIMM: weak evidence never clears an obstacle", "[core][himm][evidence
       ++weak_rays;
       const auto certainty = [](int x, int y) { return static_cast<int>(g.certainty(x, y)); };
       const int before = sum_over_40(certainty);
-      g.clear_ray(sx, sy, angle, range, [&](int x, int y) { weak_clears += g.occupied(x, y) ? 0 : 1; }, Evidence::weak);
+      g.clear_ray(
+          sx, sy, angle, range, [&](int x, int y) { weak_clears += g.occupied(x, y) ? 0 : 1; }, Evidence::weak);
       lowered += sum_over_40(certainty) < before ? 1 : 0;
     }
     const int occupied = sum_over_40([](int x, int y) { return g.occupied(x, y) ? 1 : 0; });

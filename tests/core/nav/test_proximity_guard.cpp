@@ -1,12 +1,11 @@
 // The proximity guard: remembered echoes limit the forward speed so the
 // robot can stop before its disc reaches them, along the arc it drives;
 // rotation and motion away from an echo stay free.
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <random>
 
 #include "core/nav/proximity_guard.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 
@@ -74,7 +73,7 @@ TEST_CASE("Proximity guard: a point beside the straight line matters only on an 
 
 TEST_CASE("Proximity guard: moving away from an echo the disc already overlaps is allowed", "[core][guard]") {
   auto g = guard_with();
-  echo_at(g, 1.0, 1.0, 0.8, 1.0, 0);  // 0.2 m behind: inside the disc
+  echo_at(g, 1.0, 1.0, 0.8, 1.0, 0);   // 0.2 m behind: inside the disc
   const GridPose pose{1.0, 1.0, 0.0};  // facing away from it
   CHECK(g.speed_limit_mm_s(pose, 250.0, 0.0, 0) == Approx(250.0));
   const GridPose facing{1.0, 1.0, 3.14159265358979};
@@ -169,9 +168,9 @@ TEST_CASE("Proximity guard: map cells beside the robot limit arcs that swing int
   for (int x = 5; x <= 15; ++x) map.cells[7][x] = true;
   const GridPose pose{1.05, 1.05, 0.0};
   const double horizon_m = ProximityGuardConfig{}.horizon_m;
-  CHECK(g.free_travel_m(pose, 200.0, 0.0, 0, 1e9, &map, 0.1) == Approx(horizon_m));     // slide along it
-  CHECK(g.free_travel_m(pose, 200.0, 30.0, 0, 1e9, &map, 0.1) < 0.05);                  // turn left into it
-  CHECK(g.free_travel_m(pose, 200.0, -30.0, 0, 1e9, &map, 0.1) == Approx(horizon_m));   // turn right, away
+  CHECK(g.free_travel_m(pose, 200.0, 0.0, 0, 1e9, &map, 0.1) == Approx(horizon_m));    // slide along it
+  CHECK(g.free_travel_m(pose, 200.0, 30.0, 0, 1e9, &map, 0.1) < 0.05);                 // turn left into it
+  CHECK(g.free_travel_m(pose, 200.0, -30.0, 0, 1e9, &map, 0.1) == Approx(horizon_m));  // turn right, away
   CHECK(g.speed_limit_mm_s(pose, 250.0, 30.0, 0, &map, 0.1) < 50.0);
   CHECK(g.speed_limit_mm_s(pose, 250.0, 0.0, 0, &map, 0.1) == Approx(250.0));
   // Without the map the echo memory alone sees nothing.

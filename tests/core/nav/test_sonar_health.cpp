@@ -1,9 +1,8 @@
 // A stuck sonar disc is found and ignored; a good one never is.
-#include "tests/support/catch.h"
-
 #include <random>
 
 #include "core/nav/sonar_health.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 
@@ -29,7 +28,7 @@ TEST_CASE("A constant echo while the robot turns 45 degrees or drives 0.5 m is a
     for (std::uint64_t t = 0; t <= 6000000; t += 100000) {
       const double s = static_cast<double>(t) * 1e-6;
       const double heading = motion == 1 ? 0.2 * s : 0.0;  // 69 degrees in 6 s
-      const double x = motion == 2 ? 0.1 * s : 0.0;          // 0.6 m in 6 s
+      const double x = motion == 2 ? 0.1 * s : 0.0;        // 0.6 m in 6 s
       health.observe(5, 1234.0, false, t, x, 0.0, heading);
     }
     INFO("motion " << motion);
@@ -37,14 +36,15 @@ TEST_CASE("A constant echo while the robot turns 45 degrees or drives 0.5 m is a
   }
 }
 
-TEST_CASE("Real noisy readings, no-echo readings and slowly changing ranges never kill a disc", "[core][sonar_health]") {
+TEST_CASE("Real noisy readings, no-echo readings and slowly changing ranges never kill a disc",
+          "[core][sonar_health]") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> noise(-10.0, 10.0);
   SonarHealth<16> health;
   health.configure(SonarHealthConfig{});
   for (std::uint64_t t = 0; t <= 60000000; t += 100000) {
     const double s = static_cast<double>(t) * 1e-6;
-    health.observe(0, 900.0 + noise(rng), false, t, 0.0, 0.0, 0.3 * s);   // a wall, robot turning
+    health.observe(0, 900.0 + noise(rng), false, t, 0.0, 0.0, 0.3 * s);    // a wall, robot turning
     health.observe(1, 5000.0, true, t, 0.0, 0.0, 0.3 * s);                 // open space: no echo
     health.observe(2, 150.0 + noise(rng) * 0.3, false, t, 0.0, 0.0, 0.0);  // close to a wall, standing
   }

@@ -1,11 +1,10 @@
-#include "tests/support/catch.h"
-
 #include <memory>
 #include <vector>
 
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 #include "tests/support/oracle.h"
 
 using namespace safepath;
@@ -13,7 +12,8 @@ using namespace safepath;
 TEST_CASE("CDT order lists exactly the reachable cells by non-decreasing 4-connected BFS distance", "[core][cdt]") {
   auto planner = std::make_unique<Planner<48, 48>>();
   for (std::uint32_t seed = 1; seed <= 80; ++seed) {
-    const auto map = seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
+    const auto map =
+        seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
     const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 48), static_cast<int>(seed * 5 % 48));
     posix::load_obstacles(*planner, map);
     planner->update_map();
@@ -52,9 +52,12 @@ TEST_CASE("A bounded CDT holds exactly the cells up to the start's class plus th
   auto bounded = std::make_unique<Planner<48, 48>>();
   std::size_t stopped = 0;
   for (std::uint32_t seed = 1; seed <= 80; ++seed) {
-    const auto map = seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
+    const auto map =
+        seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
     const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 48), static_cast<int>(seed * 5 % 48));
-    const Cell start = seed % 7 == 0 ? goal : posix::nearest_free(map, static_cast<int>(seed * 11 % 48), static_cast<int>(seed * 3 % 48));
+    const Cell start =
+        seed % 7 == 0 ? goal
+                      : posix::nearest_free(map, static_cast<int>(seed * 11 % 48), static_cast<int>(seed * 3 % 48));
     const std::uint32_t beyond = seed % 5;
     posix::load_obstacles(*whole, map);
     posix::load_obstacles(*bounded, map);
@@ -79,7 +82,8 @@ TEST_CASE("A bounded CDT holds exactly the cells up to the start's class plus th
     REQUIRE(bounded->reachable_count() == expected);
     // Same prefix of the same order: the sweeps visit the held cells as the
     // full CDTGSIM does.
-    for (std::size_t q = 0; q < bounded->reachable_count(); ++q) REQUIRE(bounded->sweep_order_cell(q) == whole->sweep_order_cell(q));
+    for (std::size_t q = 0; q < bounded->reachable_count(); ++q)
+      REQUIRE(bounded->sweep_order_cell(q) == whole->sweep_order_cell(q));
     stopped += bounded->reachable_count() < whole->reachable_count() ? 1 : 0;
   }
   CHECK(stopped > 40);

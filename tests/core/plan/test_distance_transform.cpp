@@ -1,5 +1,3 @@
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -9,6 +7,7 @@
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 #include "tests/support/oracle.h"
 
 using namespace safepath;
@@ -48,11 +47,11 @@ TEST_CASE("C-space growth blocks cells closer than the robot radius", "[core][ed
   REQUIRE(planner->set_params(params) == ParamCheck::ok);
   planner->set_obstacle(Cell{10, 10}, true);
   planner->update_map();
-  CHECK(planner->blocked(Cell{10, 12}));   // d = 2
-  CHECK(planner->blocked(Cell{12, 11}));   // d = sqrt(5) = 2.24
+  CHECK(planner->blocked(Cell{10, 12}));        // d = 2
+  CHECK(planner->blocked(Cell{12, 11}));        // d = sqrt(5) = 2.24
   CHECK_FALSE(planner->blocked(Cell{12, 12}));  // d = 2.83
   CHECK_FALSE(planner->blocked(Cell{13, 10}));  // d = 3
-  CHECK(planner->blocked(Cell{0, 5}));     // d = 1 to the border
+  CHECK(planner->blocked(Cell{0, 5}));          // d = 1 to the border
   CHECK_FALSE(planner->obstacle(Cell{10, 12}));
 }
 
@@ -102,7 +101,8 @@ TEST_CASE("Compact planners' windowed map updates equal a full recompute after e
     const int spread = round % 7 == 0 ? 40 : 3;
     const int edits = 1 + static_cast<int>(rng() % 6);
     for (int k = 0; k < edits; ++k) {
-      const Cell c{cx + static_cast<int>(rng() % (2 * spread + 1)) - spread, cy + static_cast<int>(rng() % (2 * spread + 1)) - spread};
+      const Cell c{cx + static_cast<int>(rng() % (2 * spread + 1)) - spread,
+                   cy + static_cast<int>(rng() % (2 * spread + 1)) - spread};
       const bool obstacle = rng() % 3 != 0;
       incremental->set_obstacle(c, obstacle);
       full->set_obstacle(c, obstacle);

@@ -1,8 +1,7 @@
-#include "tests/support/catch.h"
-
 #include <cmath>
 
 #include "core/plan/ext_float.h"
+#include "tests/support/catch.h"
 
 using safepath::ExtFloat;
 

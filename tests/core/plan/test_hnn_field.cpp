@@ -1,5 +1,3 @@
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -8,6 +6,7 @@
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 #include "tests/support/oracle.h"
 
 using namespace safepath;
@@ -106,8 +105,8 @@ TEMPLATE_TEST_CASE("Field after 1 and 2 sweeps equals a double-precision Gauss-S
   CHECK(compare_with_reference<TestType>(5.0, 5.0, 256.0, 2, false) > 218.0);
 }
 
-TEMPLATE_TEST_CASE("Converged field equals the double-precision equilibrium", "[core][hnn]", FastSmall,
-                   CompactSmall, CompactFpuSmall) {
+TEMPLATE_TEST_CASE("Converged field equals the double-precision equilibrium", "[core][hnn]", FastSmall, CompactSmall,
+                   CompactFpuSmall) {
   compare_with_reference<TestType>(5.0, 5.0, 32.0, 0, true);
   compare_with_reference<TestType>(10.0, 4.0, 12.0, 0, true);
   compare_with_reference<TestType>(0.0, 0.0, 32.0, 0, true);

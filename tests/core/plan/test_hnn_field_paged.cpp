@@ -2,14 +2,13 @@
 // bits across decisions and map edits; a stale page read as trusted would
 // be off by 2^192. These tests compare a long-lived planner, after every
 // burst of edits, with a fresh one on the same map.
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
 
 #include "core/plan/planner.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 
@@ -41,7 +40,8 @@ double largest_log2_gap(const PagedPlanner& a, const PagedPlanner& b) {
 
 }  // namespace
 
-TEST_CASE("Paged field: after edits and goal changes its converged field equals a fresh planner's", "[core][hnn][paged]") {
+TEST_CASE("Paged field: after edits and goal changes its converged field equals a fresh planner's",
+          "[core][hnn][paged]") {
   auto kept = std::make_unique<PagedPlanner>();
   auto fresh = std::make_unique<PagedPlanner>();
   REQUIRE(kept->set_params(steep_params()) == ParamCheck::ok);

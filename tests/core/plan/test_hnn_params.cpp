@@ -1,10 +1,9 @@
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <string>
 
 #include "core/plan/hnn_params.h"
 #include "core/plan/planner.h"
+#include "tests/support/catch.h"
 
 using namespace safepath;
 

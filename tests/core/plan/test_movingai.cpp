@@ -1,7 +1,5 @@
 // ks = 0, converged: steepest ascent on the HNN field against the published
 // optimal octile lengths of Moving AI Lab scenarios.
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <fstream>
 #include <memory>
@@ -11,6 +9,7 @@
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/grid_map.h"
+#include "tests/support/catch.h"
 #include "tests/support/path_checks.h"
 
 using namespace safepath;
@@ -82,7 +81,8 @@ TEST_CASE("MovingAI arena and lak304d: median length within 0.5% of optimal", "[
 }
 
 TEST_CASE("MovingAI 512x512 random and maze maps: median length within 0.5% of optimal", "[core][movingai][slow]") {
-  for (const auto& ratios : {ratios_on<Planner<512, 512>>("random512-20-0", 25), ratios_on<Planner<512, 512>>("maze512-2-5", 40)}) {
+  for (const auto& ratios :
+       {ratios_on<Planner<512, 512>>("random512-20-0", 25), ratios_on<Planner<512, 512>>("maze512-2-5", 40)}) {
     REQUIRE(ratios.size() >= 5);
     INFO("median " << median_of(ratios) << " worst " << *std::max_element(ratios.begin(), ratios.end()));
     CHECK(median_of(ratios) <= 1.005);

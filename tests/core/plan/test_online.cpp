@@ -1,8 +1,6 @@
 // On-line replanning (paper, Section V step 7): obstacles appear and vanish
 // between decisions, the planner re-plans with a small sweep budget, and
 // steepest ascent must never meet a local maximum in any cycle.
-#include "tests/support/catch.h"
-
 #include <cmath>
 #include <memory>
 #include <random>
@@ -11,6 +9,7 @@
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 #include "tests/support/oracle.h"
 #include "tests/support/path_checks.h"
 
@@ -104,7 +103,8 @@ TEST_CASE("Warm start keeps improving the field when the map is unchanged", "[co
   const auto dist = test::bfs4(world, goal.x, goal.y);
   Cell start = goal;  // the reachable cell farthest from the goal
   for (int i = 0; i < kSize * kSize; ++i) {
-    if (dist[static_cast<std::size_t>(i)] > dist[static_cast<std::size_t>(start.y * kSize + start.x)]) start = Cell{i % kSize, i / kSize};
+    if (dist[static_cast<std::size_t>(i)] > dist[static_cast<std::size_t>(start.y * kSize + start.x)])
+      start = Cell{i % kSize, i / kSize};
   }
   REQUIRE(dist[static_cast<std::size_t>(start.y * kSize + start.x)] > 30);
   SweepBudget one;
@@ -124,8 +124,8 @@ TEST_CASE("Warm start keeps improving the field when the map is unchanged", "[co
 // C-space, so a narrow passage it came through stays open however the
 // walls beside it are re-mapped; an obstacle there still blocks. With them,
 // on-line, the field keeps no local maxima on every layout.
-TEMPLATE_TEST_CASE("Proven cells: never grown, still blocked by an obstacle, no local maxima on-line", "[core][online][proven]",
-                   FastPlanner, CompactPlanner, CompactFpuPlanner) {
+TEMPLATE_TEST_CASE("Proven cells: never grown, still blocked by an obstacle, no local maxima on-line",
+                   "[core][online][proven]", FastPlanner, CompactPlanner, CompactFpuPlanner) {
   auto planner = std::make_unique<TestType>();
   HnnParams params;
   params.robot_radius_cells = 3.0;

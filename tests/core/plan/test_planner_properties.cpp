@@ -1,6 +1,4 @@
 // Property tests on hundreds of generated maps against independent oracles.
-#include "tests/support/catch.h"
-
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -9,6 +7,7 @@
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
+#include "tests/support/catch.h"
 #include "tests/support/oracle.h"
 #include "tests/support/path_checks.h"
 
@@ -25,10 +24,14 @@ posix::GridMap generated_map(std::uint32_t seed) {
   const int w = 24 + static_cast<int>(seed * 13 % (kSize - 23));
   const int h = 24 + static_cast<int>(seed * 7 % (kSize - 23));
   switch (seed % 4) {
-    case 0: return posix::random_blocks_map(w, h, 0.10 + 0.05 * (seed % 5), seed);
-    case 1: return posix::maze_map(w, h, 1 + static_cast<int>(seed % 3), seed);
-    case 2: return posix::rooms_map(w, h, 5 + static_cast<int>(seed % 6), 1 + static_cast<int>(seed % 3), seed);
-    default: return posix::random_rectangles_map(w, h, 10 + static_cast<int>(seed % 20), 8, seed);
+    case 0:
+      return posix::random_blocks_map(w, h, 0.10 + 0.05 * (seed % 5), seed);
+    case 1:
+      return posix::maze_map(w, h, 1 + static_cast<int>(seed % 3), seed);
+    case 2:
+      return posix::rooms_map(w, h, 5 + static_cast<int>(seed % 6), 1 + static_cast<int>(seed % 3), seed);
+    default:
+      return posix::random_rectangles_map(w, h, 10 + static_cast<int>(seed % 20), 8, seed);
   }
 }
 
@@ -36,7 +39,8 @@ std::vector<std::pair<Cell, Cell>> queries(const posix::GridMap& map, std::uint3
   std::vector<std::pair<Cell, Cell>> q;
   for (std::uint32_t k = 0; k < 3; ++k) {
     const std::uint32_t r = seed * 2654435761u + k * 40503u;
-    const Cell s = posix::nearest_free(map, static_cast<int>(r % 97 % map.width), static_cast<int>(r / 97 % map.height));
+    const Cell s =
+        posix::nearest_free(map, static_cast<int>(r % 97 % map.width), static_cast<int>(r / 97 % map.height));
     const Cell g = posix::nearest_free(map, static_cast<int>(r / 13 % map.width), static_cast<int>(r / 7 % map.height));
     if (s.x >= 0 && g.x >= 0) q.push_back({s, g});
   }
@@ -51,7 +55,8 @@ double mean_clearance(const TestPlanner& planner) {
 
 double share_touching(const TestPlanner& planner) {
   std::size_t touching = 0;
-  for (std::size_t i = 0; i < planner.path().size(); ++i) touching += planner.clearance(planner.path_cell(i)) < 1.5 ? 1 : 0;
+  for (std::size_t i = 0; i < planner.path().size(); ++i)
+    touching += planner.clearance(planner.path_cell(i)) < 1.5 ? 1 : 0;
   return static_cast<double>(touching) / static_cast<double>(planner.path().size());
 }
 
@@ -72,7 +77,8 @@ TEMPLATE_TEST_CASE("Path exists iff reachable, every step legal, no local maxima
         budget.sweeps = mode == 0 ? 1 : 2;
         budget.until_converged = mode == 2;
         const PlanStatus status = planner->plan(start, goal, budget);
-        INFO("seed " << seed << " start " << start.x << "," << start.y << " goal " << goal.x << "," << goal.y << " mode " << mode);
+        INFO("seed " << seed << " start " << start.x << "," << start.y << " goal " << goal.x << "," << goal.y
+                     << " mode " << mode);
         REQUIRE((status == PlanStatus::ok) == reachable);
         REQUIRE_FALSE(planner->ascent_failed());
         if (reachable) {
