@@ -11,12 +11,10 @@ set(SAFEPATH_BOARD mps2)
 set(SAFEPATH_CLOCK_MHZ 48)
 set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 4800000)
-# Not met: reported, not enforced. The regression ceiling, enforced, is the
-# worst tick plus about 7%; QEMU's instruction counts are exact, so any
-# growth past it is a real regression. Raised from 5,900,000 when the
-# proximity guard (core/nav/proximity_guard.h) came in: in emulated float it
-# costs about 0.2 M instructions a tick (worst tick 5,971,280 over the
-# re-recorded run).
+# Not met: reported, not enforced. The regression ceiling, enforced, sits
+# a few per cent above the worst tick of the recorded run (the budgets
+# table, size-report, has today's figure); QEMU's instruction counts are
+# exact, so any growth past it is a real regression.
 set(SAFEPATH_ENFORCE_TICK_BUDGET OFF CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
 set(SAFEPATH_TICK_CEILING 6400000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

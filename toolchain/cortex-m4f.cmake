@@ -8,7 +8,7 @@ set(SAFEPATH_BOARD mps2)
 set(SAFEPATH_CLOCK_MHZ 168)
 set(SAFEPATH_ENFORCE_FLASH ON)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 2000000)
-# Met since the paged-float potential (1,932,560 on 2026-12-15), so
+# Met since the paged-float potential (the budgets table has the figure), so
 # enforced; the regression ceiling is then the budget itself.
 set(SAFEPATH_ENFORCE_TICK_BUDGET ON CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
 set(SAFEPATH_TICK_CEILING 2000000)
