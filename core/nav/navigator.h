@@ -111,6 +111,8 @@ template <int W, int H, typename PlannerT = Planner<W, H>>
 class Navigator {
  public:
   using PlannerType = PlannerT;
+  static_assert(PlannerT::kWidth == W && PlannerT::kHeight == H,
+                "the planner's grid is the navigator's map: Navigator<W, H, Planner<W, H, ...>>");
   static constexpr std::size_t kMaxReadingsPerTick = 32;
   static constexpr std::size_t kMaxDiscs = 32;
   // Echoes the proximity guard remembers: 16 discs fire about 50 readings
@@ -140,7 +142,7 @@ class Navigator {
     planner_.clear_map();
     // The whole-map distance transform now, at set-up, so the control
     // loop's ticks only redo what their sonar readings changed.
-    planner_.update_map();
+    planner_.commit_map_edits();
     for (double& r : last_range_mm_) r = 5000.0;  // nothing seen ahead yet
   }
   // The map pose at which the robot's odometry reads (0, 0, 0).
@@ -424,7 +426,7 @@ class Navigator {
   // from the nearest free cell within a few cells instead. Returns `here`
   // when none is free (plan() then reports it blocked).
   Cell nearest_unblocked(Cell here) {
-    planner_.update_map();
+    planner_.commit_map_edits();
     if (!planner_.blocked(here)) return here;
     for (int r = 1; r <= 4; ++r) {
       for (int dy = -r; dy <= r; ++dy) {

@@ -55,6 +55,18 @@ struct SweepBudget {
   std::uint32_t classes_beyond_start = kWholeMap;
 };
 
+// The phases of one decision, reported to plan()'s observer as each ends
+// (a benchmark's clock or a target's instruction counter reads them).
+enum class PlanPhase : unsigned char {
+  map,     // EDT, C-space and legal moves brought up to date with the edits
+  order,   // start and goal checked, the CDT from the goal, a cold field if needed
+  sweeps,  // the budgeted sweeps
+  path,    // the steepest ascent from the start
+};
+struct NoPhaseObserver {
+  void operator()(PlanPhase) const {}
+};
+
 struct SweepReport {
   std::uint32_t sweeps_run = 0;
   float last_rise = 0.0f;  // largest relative rise of x in the last sweep (until_converged only)
@@ -214,26 +226,93 @@ class Planner {
     field_stale_ = true;
   }
 
-  // ---- the decision pipeline ---------------------------------------------
-  PlanStatus plan(Cell start, Cell goal, const SweepBudget& budget) {
+  // ---- one decision --------------------------------------------------------
+  // The paper's steps: the map brought up to date (EDT, C-space), the CDT
+  // from the goal (a cold field when the goal, the parameters or an added
+  // obstacle require it), the budgeted sweeps, the steepest ascent from the
+  // start. phase_done(PlanPhase) is called as each phase ends.
+  // Not inlined: called once per decision, and a copy inside each caller
+  // only costs a microcontroller's flash.
+  template <typename PhaseObserver>
+  __attribute__((noinline)) PlanStatus plan(Cell start, Cell goal, const SweepBudget& budget,
+                                            PhaseObserver&& phase_done) {
     last_report_ = SweepReport{};
     const PlanStatus ready =
-        prepare(start, goal, budget.until_converged ? SweepBudget::kWholeMap : budget.classes_beyond_start);
+        prepare(start, goal, budget.until_converged ? SweepBudget::kWholeMap : budget.classes_beyond_start, phase_done);
     if (ready != PlanStatus::ok) return ready;
     run_sweeps(budget);
-    return extract_path(start);
+    phase_done(PlanPhase::sweeps);
+    const PlanStatus status = extract_path(start);
+    phase_done(PlanPhase::path);
+    return status;
+  }
+  PlanStatus plan(Cell start, Cell goal, const SweepBudget& budget) {
+    return plan(start, goal, budget, NoPhaseObserver{});
   }
 
-  // Steps 1 of the paper with the checks: map update (EDT, C-space), CDT
-  // from the goal, cold start when needed. ok when the sweeps may run.
-  PlanStatus prepare(Cell start, Cell goal, std::uint32_t classes_beyond_start = SweepBudget::kWholeMap) {
+  // Whether a path from start to goal exists (both free, connected in
+  // C-space), without sweeping: ok, or the status plan() would return.
+  PlanStatus route_status(Cell start, Cell goal, std::uint32_t classes_beyond_start = SweepBudget::kWholeMap) {
+    return prepare(start, goal, classes_beyond_start, NoPhaseObserver{});
+  }
+
+  // Brings the EDT, C-space and legal moves up to date with the map edits
+  // now (plan() does it itself): blocked() and clearance() then describe
+  // the current map, and a caller can take this cost out of a timed
+  // decision (at set-up, say).
+  void commit_map_edits() { update_map(); }
+
+  // ---- results and inspection (after a plan or commit_map_edits) ------------
+  const Path& path() const { return path_; }
+  Cell path_cell(std::size_t i) const { return Shape::cell(path_[i]); }
+  double path_length() const { return octile_length<Shape>(path_); }
+  double path_min_clearance() const { return min_clearance(path_, dist_sq_); }
+  const SweepReport& last_sweeps() const { return last_report_; }
+  std::uint32_t field_sweeps() const { return field_sweeps_; }
+  // Padded cells the last map update recomputed (all of them, or a window).
+  std::size_t last_map_update_cells() const { return last_map_update_cells_; }
+  bool ascent_failed() const { return ascent_failed_; }
+  std::size_t reachable_count() const { return cdt_.reachable_count(); }
+
+  // The CDTGSIM sweep order (target first); valid after prepare().
+  Cell sweep_order_cell(std::size_t q) const { return Shape::cell(cdt_.order()[q]); }
+
+  bool blocked(Cell c) const { return !contains(c) || (flags_[Shape::index(c)] & cell_flag::kBlocked); }
+  bool reachable(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kReached); }
+  ExtFloat potential(Cell c) const { return field_.potential(Shape::index(c)); }
+  // Natural log of x; -infinity where x = 0 (obstacle or unreached).
+  double log_potential(Cell c) const {
+    const ExtFloat x = potential(c);
+    return x.is_zero() ? -HUGE_VAL : x.log2() * 0.6931471805599453;
+  }
+  double clearance(Cell c) const { return std::sqrt(static_cast<double>(dist_sq_[Shape::index(c)])); }
+  bool move_legal(Cell from, int direction) const { return legal(Shape::index(from), direction); }
+
+  // Reached non-target cells with no neighbour whose weighted contribution
+  // exceeds their own x (local maxima, or x = 0). Must be 0 after any sweep.
+  std::size_t count_cells_without_ascent() const {
+    std::size_t count = 0;
+    const Index* order = cdt_.order();
+    for (std::size_t q = 1; q < cdt_.reachable_count(); ++q) {
+      if (best_neighbour(order[q]) == Shape::kNoIndex) ++count;
+    }
+    return count;
+  }
+
+ private:
+  // The checks, the map update and the CDT (paper step 1): ok when the
+  // sweeps may run.
+  template <typename PhaseObserver>
+  PlanStatus prepare(Cell start, Cell goal, std::uint32_t classes_beyond_start, PhaseObserver&& phase_done) {
     path_.clear();
     if (!params_valid_) return PlanStatus::bad_params;
     if (!contains(start) || !contains(goal)) return PlanStatus::out_of_bounds;
     update_map();
+    phase_done(PlanPhase::map);
     if (blocked(start)) return PlanStatus::start_blocked;
     if (blocked(goal)) return PlanStatus::goal_blocked;
     update_order(goal, start, classes_beyond_start);
+    phase_done(PlanPhase::order);
     if (!reachable(start)) return PlanStatus::no_path;
     return PlanStatus::ok;
   }
@@ -284,7 +363,6 @@ class Planner {
   // changed, or when start lies beyond a bounded search. A changed bound
   // alone keeps the field (the map is the same, so it is still a
   // sub-solution).
-  void update_order(Cell goal) { update_order(goal, goal, SweepBudget::kWholeMap); }
   void update_order(Cell goal, Cell start, std::uint32_t classes_beyond_start) {
     const Index goal_index = Shape::index(goal);
     const Index start_index = Shape::index(start);
@@ -356,44 +434,6 @@ class Planner {
     return current == goal_index_ ? PlanStatus::ok : PlanStatus::no_path;
   }
 
-  // ---- results and inspection ----------------------------------------------
-  const Path& path() const { return path_; }
-  Cell path_cell(std::size_t i) const { return Shape::cell(path_[i]); }
-  double path_length() const { return octile_length<Shape>(path_); }
-  double path_min_clearance() const { return min_clearance(path_, dist_sq_); }
-  const SweepReport& last_sweeps() const { return last_report_; }
-  std::uint32_t field_sweeps() const { return field_sweeps_; }
-  // Padded cells the last map update recomputed (all of them, or a window).
-  std::size_t last_map_update_cells() const { return last_map_update_cells_; }
-  bool ascent_failed() const { return ascent_failed_; }
-  std::size_t reachable_count() const { return cdt_.reachable_count(); }
-
-  // The CDTGSIM sweep order (target first); valid after prepare().
-  Cell sweep_order_cell(std::size_t q) const { return Shape::cell(cdt_.order()[q]); }
-
-  bool blocked(Cell c) const { return !contains(c) || (flags_[Shape::index(c)] & cell_flag::kBlocked); }
-  bool reachable(Cell c) const { return contains(c) && (flags_[Shape::index(c)] & cell_flag::kReached); }
-  ExtFloat potential(Cell c) const { return field_.potential(Shape::index(c)); }
-  // Natural log of x; -infinity where x = 0 (obstacle or unreached).
-  double log_potential(Cell c) const {
-    const ExtFloat x = potential(c);
-    return x.is_zero() ? -HUGE_VAL : x.log2() * 0.6931471805599453;
-  }
-  double clearance(Cell c) const { return std::sqrt(static_cast<double>(dist_sq_[Shape::index(c)])); }
-  bool move_legal(Cell from, int direction) const { return legal(Shape::index(from), direction); }
-
-  // Reached non-target cells with no neighbour whose weighted contribution
-  // exceeds their own x (local maxima, or x = 0). Must be 0 after any sweep.
-  std::size_t count_cells_without_ascent() const {
-    std::size_t count = 0;
-    const Index* order = cdt_.order();
-    for (std::size_t q = 1; q < cdt_.reachable_count(); ++q) {
-      if (best_neighbour(order[q]) == Shape::kNoIndex) ++count;
-    }
-    return count;
-  }
-
- private:
   static constexpr std::int32_t kNoDirtyLow = 1 << 30;
   static constexpr std::int32_t kNoDirtyHigh = -(1 << 30);
 

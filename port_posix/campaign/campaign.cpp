@@ -29,7 +29,7 @@ std::vector<CampaignPair> draw_pairs(const CampaignWorld& world, std::size_t wor
   params.robot_radius_cells = kPairClearanceCells;
   planner->set_params(params);
   load_obstacles(*planner, world.map);
-  planner->update_map();
+  planner->commit_map_edits();
   std::mt19937 rng(seed);
   std::vector<CampaignPair> pairs;
   const auto random_cell = [&] {
@@ -41,7 +41,7 @@ std::vector<CampaignPair> draw_pairs(const CampaignWorld& world, std::size_t wor
     const Cell start = random_cell();
     const Cell goal = random_cell();
     if (std::hypot(start.x - goal.x, start.y - goal.y) < kPairSeparationCells) continue;
-    if (planner->prepare(start, goal) != PlanStatus::ok) continue;
+    if (planner->route_status(start, goal) != PlanStatus::ok) continue;
     pairs.push_back(CampaignPair{world_index, start, goal});
   }
   return pairs;

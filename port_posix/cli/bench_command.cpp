@@ -79,12 +79,19 @@ BenchResult bench_on(P& planner, const BenchCase& c, const HnnParams& params, in
     r.hnn_length = planner.path_length();
     r.hnn_min_clearance = planner.path_min_clearance();
   }
+  // One more sweep on the settled field each time: the sweep phase of a
+  // one-sweep decision (the map and the order are current, so those
+  // phases do nothing).
   SweepBudget one;
   one.sweeps = 1;
   for (int i = 0; i < repetitions; ++i) {
-    const auto t0 = Clock::now();
-    planner.run_sweeps(one);
-    sweep_ns.push_back(ms_since(t0) * 1e6 / static_cast<double>(std::max<std::size_t>(1, r.reachable)));
+    Clock::time_point sweep_start{}, sweep_end{};
+    (void)planner.plan(c.start, c.goal, one, [&](PlanPhase phase) {
+      if (phase == PlanPhase::order) sweep_start = Clock::now();
+      if (phase == PlanPhase::sweeps) sweep_end = Clock::now();
+    });
+    const double ms = std::chrono::duration<double, std::milli>(sweep_end - sweep_start).count();
+    sweep_ns.push_back(ms * 1e6 / static_cast<double>(std::max<std::size_t>(1, r.reachable)));
   }
   AStar astar;
   AStarResult a;

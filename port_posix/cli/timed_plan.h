@@ -29,24 +29,26 @@ TimedPlan timed_plan(P& planner, Cell start, Cell goal, const SweepBudget& budge
     return std::chrono::duration<double, std::micro>(b - a).count();
   };
   TimedPlan result;
+  Clock::time_point ends[4] = {};
+  bool ended[4] = {false, false, false, false};
   const auto t0 = Clock::now();
-  planner.update_map();  // EDT + C-space (prepare() then finds the map clean)
-  const auto t1 = Clock::now();
-  result.status = planner.prepare(start, goal);  // checks + CDT
-  const auto t2 = Clock::now();
-  result.times.edt_us = us(t0, t1);
-  result.times.cdt_us = us(t1, t2);
-  if (result.status == PlanStatus::ok) {
-    result.sweeps = planner.run_sweeps(budget);
-    const auto t3 = Clock::now();
-    result.status = planner.extract_path(start);
-    const auto t4 = Clock::now();
-    result.times.sweeps_us = us(t2, t3);
-    result.times.path_us = us(t3, t4);
-    result.times.total_us = us(t0, t4);
-  } else {
-    result.times.total_us = us(t0, t2);
+  result.status = planner.plan(start, goal, budget, [&](PlanPhase phase) {
+    const auto k = static_cast<std::size_t>(phase);
+    ends[k] = Clock::now();
+    ended[k] = true;
+  });
+  const auto t_end = Clock::now();
+  result.sweeps = planner.last_sweeps();
+  // A decision that stops early (a blocked start, no path) ends its last
+  // phase at the end of the call.
+  Clock::time_point previous = t0;
+  double* phase_us[4] = {&result.times.edt_us, &result.times.cdt_us, &result.times.sweeps_us, &result.times.path_us};
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (!ended[k]) break;
+    *phase_us[k] = us(previous, ends[k]);
+    previous = ends[k];
   }
+  result.times.total_us = us(t0, t_end);
   return result;
 }
 

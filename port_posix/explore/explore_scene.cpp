@@ -51,7 +51,7 @@ SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& kn
 std::vector<double> world_clearance(const GridMap& world) {
   return with_planner_for(world.width, world.height, [&](auto& planner) {
     load_obstacles(planner, world);
-    planner.update_map();
+    planner.commit_map_edits();
     std::vector<double> out(static_cast<std::size_t>(world.width) * world.height);
     for (int y = 0; y < world.height; ++y)
       for (int x = 0; x < world.width; ++x)

@@ -116,18 +116,18 @@ void check_planner() {
       (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
     }
   }
+  // Each phase's count from the end of the one before (the observer's own
+  // few instructions included).
+  std::uint64_t phase_instructions[4] = {0, 0, 0, 0};
   instruction_counter_start();
-  g_planner.update_map();
-  const std::uint64_t edt = instructions_elapsed();
-  instruction_counter_start();
-  g_planner.update_order(pc.goal);
-  const std::uint64_t cdt = instructions_elapsed();
-  instruction_counter_start();
-  (void)g_planner.run_sweeps(SweepBudget{});
-  const std::uint64_t sweeps = instructions_elapsed();
-  instruction_counter_start();
-  (void)g_planner.extract_path(pc.start);
-  const std::uint64_t path = instructions_elapsed();
+  (void)g_planner.plan(pc.start, pc.goal, SweepBudget{}, [&](PlanPhase phase) {
+    phase_instructions[static_cast<std::size_t>(phase)] = instructions_elapsed();
+    instruction_counter_start();
+  });
+  const std::uint64_t edt = phase_instructions[0];
+  const std::uint64_t cdt = phase_instructions[1];
+  const std::uint64_t sweeps = phase_instructions[2];
+  const std::uint64_t path = phase_instructions[3];
   print("phase planner_office_instructions: edt+cspace ");
   print_number(edt);
   print(", cdt+reset ");

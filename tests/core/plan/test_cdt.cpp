@@ -16,8 +16,8 @@ TEST_CASE("CDT order lists exactly the reachable cells by non-decreasing 4-conne
         seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
     const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 48), static_cast<int>(seed * 5 % 48));
     posix::load_obstacles(*planner, map);
-    planner->update_map();
-    planner->update_order(goal);
+    planner->commit_map_edits();
+    (void)planner->route_status(goal, goal);
     const auto dist = test::bfs4(map, goal.x, goal.y);
     std::size_t reachable = 0;
     for (int y = 0; y < 48; ++y) {
@@ -61,10 +61,10 @@ TEST_CASE("A bounded CDT holds exactly the cells up to the start's class plus th
     const std::uint32_t beyond = seed % 5;
     posix::load_obstacles(*whole, map);
     posix::load_obstacles(*bounded, map);
-    whole->update_map();
-    bounded->update_map();
-    whole->update_order(goal);
-    bounded->update_order(goal, start, beyond);
+    whole->commit_map_edits();
+    bounded->commit_map_edits();
+    (void)whole->route_status(goal, goal);
+    (void)bounded->route_status(start, goal, beyond);
     const auto dist = test::bfs4(map, goal.x, goal.y);
     const int start_class = dist[static_cast<std::size_t>(start.y) * 48 + static_cast<std::size_t>(start.x)];
     INFO("seed " << seed << " start class " << start_class << " beyond " << beyond);

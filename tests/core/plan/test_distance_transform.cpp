@@ -20,7 +20,7 @@ TEST_CASE("EDT equals brute force on random maps, border counting as obstacle", 
     const double density = (seed % 5) * 0.08;
     const auto map = posix::random_blocks_map(w, h, density, seed);
     posix::load_obstacles(*planner, map);
-    planner->update_map();
+    planner->commit_map_edits();
     const auto expected = test::brute_force_edt(map);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
@@ -34,7 +34,7 @@ TEST_CASE("EDT equals brute force on random maps, border counting as obstacle", 
 
 TEST_CASE("EDT of an empty map is the distance to the map edge", "[core][edt]") {
   auto planner = std::make_unique<Planner<9, 5>>();
-  planner->update_map();
+  planner->commit_map_edits();
   CHECK(planner->clearance(Cell{0, 0}) == Approx(1.0));
   CHECK(planner->clearance(Cell{4, 2}) == Approx(3.0));  // 3 rows to the top or bottom border
   CHECK(planner->clearance(Cell{1, 2}) == Approx(2.0));
@@ -46,7 +46,7 @@ TEST_CASE("C-space growth blocks cells closer than the robot radius", "[core][ed
   params.robot_radius_cells = 2.5;
   REQUIRE(planner->set_params(params) == ParamCheck::ok);
   planner->set_obstacle(Cell{10, 10}, true);
-  planner->update_map();
+  planner->commit_map_edits();
   CHECK(planner->blocked(Cell{10, 12}));        // d = 2
   CHECK(planner->blocked(Cell{12, 11}));        // d = sqrt(5) = 2.24
   CHECK_FALSE(planner->blocked(Cell{12, 12}));  // d = 2.83
@@ -62,7 +62,7 @@ TEST_CASE("EDT is exact on open maps too (lower-envelope rows)", "[core][edt]") 
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     const auto map = posix::random_blocks_map(120, 90, 0.002 * seed, seed);
     posix::load_obstacles(*planner, map);
-    planner->update_map();
+    planner->commit_map_edits();
     const auto expected = test::brute_force_edt(map);
     for (int y = 0; y < 90; ++y) {
       for (int x = 0; x < 120; ++x) {
@@ -108,11 +108,11 @@ TEST_CASE("Compact planners' windowed map updates equal a full recompute after e
       full->set_obstacle(c, obstacle);
       exact->set_obstacle(c, obstacle);
     }
-    exact->update_map();
-    incremental->update_map();
+    exact->commit_map_edits();
+    incremental->commit_map_edits();
     windowed_edits += incremental->last_map_update_cells() < static_cast<std::size_t>((kW + 2) * (kH + 2)) ? 1 : 0;
     full->force_full_replan();
-    full->update_map();
+    full->commit_map_edits();
     for (int y = 0; y < kH; ++y) {
       for (int x = 0; x < kW; ++x) {
         const Cell c{x, y};
