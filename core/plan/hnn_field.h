@@ -23,6 +23,7 @@
 
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
+#include "core/plan/hnn_coefficients.h"
 #include "core/plan/hnn_params.h"
 #include "core/plan/lanes.h"
 
@@ -34,23 +35,17 @@ class HnnField {
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
   // Safety coefficients are tabulated by squared obstacle distance.
-  static constexpr std::size_t kCoefficientCount =
-      static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
+  static constexpr std::size_t kCoefficientCount = coefficient_count(MaxSafeDistanceCells, false);
 
   // Builds the per-distance coefficients (m/A) * ws and the diagonal weight.
   // Parameters must already be valid (check_params).
   void set_params(const HnnParams& params) {
-    const double log2_b = std::log2(params.decay());
-    const double log2_m_over_a = std::log2(params.m / params.A);
-    diagonal_weight_ = ExtFloat::from_log2(kDiagonalWeightExponent * log2_b);
+    const CoefficientRule rule(params);
+    diagonal_weight_ = ExtFloat::from_log2(kDiagonalWeightExponent * rule.log2_b());
     build_row_lanes();
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
-    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) {
-      const double d = std::sqrt(static_cast<double>(sq));
-      const bool near = d > 0.0 && d < params.dsafe_cells;
-      const double safety_log2 = near ? (params.ks / d) * log2_b : 0.0;
-      coefficient_[sq] = ExtFloat::from_log2(log2_m_over_a + safety_log2);
-    }
+    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq)
+      coefficient_[sq] = ExtFloat::from_log2(rule.log2_coefficient(sq));
   }
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
@@ -101,12 +96,12 @@ class HnnField {
           lanes::load(mantissa_ + level) * lanes::scaled_pow2_negative(top4 - e_level, no_fraction) +
           lanes::load(mantissa_ + below) * lanes::scaled_pow2_negative(top4 - e_below, rows.below_fraction);
       const float sum = lanes::horizontal_sum(terms);
-      const ExtFloat& coefficient = coefficient_[coefficient_slot(dist_sq[i])];
+      const ExtFloat& coefficient = coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[i])];
       const ExtFloat updated = ext_normalise_positive(sum * coefficient.mantissa, top + coefficient.exponent);
       if (TrackRise) {
         const ExtFloat old{mantissa_[i], exponent_[i]};
         if (!ext_less(old, updated)) continue;
-        max_rise = track_rise(max_rise, old, updated);
+        max_rise = larger_rise(max_rise, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
       }
       mantissa_[i] = updated.mantissa;
       exponent_[i] = updated.exponent;
@@ -161,30 +156,16 @@ class HnnField {
       const std::size_t j = target + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(Shape::kOffset[k]));
       sum = ext_add(sum, contribution(j, k));
     }
-    const ExtFloat coefficient = coefficient_[coefficient_slot(dist_sq[target])];
+    const ExtFloat coefficient = coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[target])];
     const ExtFloat updated = ext_add(input_, ext_multiply(sum, coefficient));
     const ExtFloat old = potential(target);
     if (!ext_less(old, updated)) return 0.0f;
     mantissa_[target] = updated.mantissa;
     exponent_[target] = updated.exponent;
-    return track_rise(0.0f, old, updated);
+    return larger_rise(0.0f, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
   }
 
  private:
-  template <typename DistSq>
-  static std::size_t coefficient_slot(DistSq sq) {
-    return sq < kCoefficientCount ? static_cast<std::size_t>(sq) : kCoefficientCount - 1;
-  }
-
-  static float track_rise(float max_rise, ExtFloat old, ExtFloat updated) {
-    if (old.is_zero()) return HUGE_VALF;
-    const std::int32_t exponent_gap = updated.exponent - old.exponent;
-    if (exponent_gap > 1) return HUGE_VALF;
-    const float ratio = updated.mantissa / old.mantissa * (exponent_gap == 1 ? 2.0f : 1.0f);
-    const float rise = ratio - 1.0f;
-    return rise > max_rise ? rise : max_rise;
-  }
-
   // One slack element: the last lane of the bottom-right cell's row below
   // reads one past the padded grid (with weight 0).
   float mantissa_[Shape::kPaddedCells + 1] = {};

@@ -23,6 +23,7 @@
 
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
+#include "core/plan/hnn_coefficients.h"
 #include "core/plan/hnn_params.h"
 
 namespace safepath {
@@ -35,21 +36,15 @@ class FixedHnnField {
   // Safety coefficients by squared obstacle distance. With byte distances
   // (compact planners) the table covers every byte value, so the clamp in
   // coefficient_slot compiles away.
-  static constexpr std::size_t kSafetyCount = static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
-  static constexpr std::size_t kCoefficientCount = kSafetyCount > 256 ? kSafetyCount : 256;
+  static constexpr std::size_t kCoefficientCount = coefficient_count(MaxSafeDistanceCells, true);
   static constexpr std::int32_t kZeroExponent = ExtFloat::kZeroExponent;
   static constexpr std::int32_t kZeroThreshold = ExtFloat::kZeroThreshold;
 
   void set_params(const HnnParams& params) {
-    const double log2_b = std::log2(params.decay());
-    const double log2_m_over_a = std::log2(params.m / params.A);
-    diagonal_ = from_log2(kDiagonalWeightExponent * log2_b);
+    const CoefficientRule rule(params);
+    diagonal_ = from_log2(kDiagonalWeightExponent * rule.log2_b());
     input_ = from_log2(std::log2(params.I / params.A));
-    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) {
-      const double d = std::sqrt(static_cast<double>(sq));
-      const bool near = d > 0.0 && d < params.dsafe_cells;
-      coefficient_[sq] = from_log2(log2_m_over_a + (near ? (params.ks / d) * log2_b : 0.0));
-    }
+    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) coefficient_[sq] = from_log2(rule.log2_coefficient(sq));
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
       for (int k = 0; k < kDiagonalCount; ++k) {
         const bool legal = (mask & (1 << k)) != 0;
@@ -84,13 +79,14 @@ class FixedHnnField {
       const std::size_t i = order[q];
       const Fixed sum = weighted_sum(i, flags[i]);
       if (sum.mantissa == 0) continue;  // no neighbour reached yet
-      const Fixed updated = multiply_nonzero(sum, coefficient_[coefficient_slot(dist_sq[i])]);
+      const Fixed updated = multiply_nonzero(sum, coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[i])]);
       // Kept only when higher: truncation can make a recomputed value a
       // unit lower than the one stored, and the ascent argument wants
       // values that never fall.
       const Fixed old{mantissa_[i], exponent_[i]};
       if (!stored_less(old, updated)) continue;
-      if (TrackRise) max_rise = track_rise(max_rise, old, updated);
+      if (TrackRise)
+        max_rise = larger_rise(max_rise, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
       store(i, updated);
     }
     return max_rise;
@@ -224,31 +220,17 @@ class FixedHnnField {
   template <typename DistSq>
   float update_target(std::size_t target, const std::uint8_t* flags, const DistSq* dist_sq) {
     const Fixed sum = weighted_sum(target, flags[target]);
-    const Fixed updated = add(input_, multiply(sum, coefficient_[coefficient_slot(dist_sq[target])]));
+    const Fixed updated =
+        add(input_, multiply(sum, coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[target])]));
     const Fixed old{mantissa_[target], exponent_[target]};
     if (!stored_less(old, updated)) return 0.0f;
     store(target, updated);
-    return track_rise(0.0f, old, updated);
+    return larger_rise(0.0f, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
   }
 
   void store(std::size_t i, Fixed x) {
     mantissa_[i] = static_cast<std::uint16_t>(x.mantissa);
     exponent_[i] = x.exponent;
-  }
-
-  template <typename DistSq>
-  static std::size_t coefficient_slot(DistSq sq) {
-    return sq < kCoefficientCount ? static_cast<std::size_t>(sq) : kCoefficientCount - 1;
-  }
-
-  static float track_rise(float max_rise, Fixed old, Fixed updated) {
-    if (old.mantissa == 0) return HUGE_VALF;
-    const std::int32_t exponent_gap = updated.exponent - old.exponent;
-    if (exponent_gap > 1) return HUGE_VALF;
-    const float ratio =
-        static_cast<float>(updated.mantissa) / static_cast<float>(old.mantissa) * (exponent_gap == 1 ? 2.0f : 1.0f);
-    const float rise = ratio - 1.0f;
-    return rise > max_rise ? rise : max_rise;
   }
 
   std::uint16_t mantissa_[Shape::kPaddedCells] = {};

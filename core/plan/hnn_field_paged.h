@@ -48,6 +48,7 @@
 
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
+#include "core/plan/hnn_coefficients.h"
 #include "core/plan/hnn_params.h"
 
 namespace safepath {
@@ -57,8 +58,7 @@ class PagedHnnField {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
-  static constexpr std::size_t kSafetyCount = static_cast<std::size_t>(MaxSafeDistanceCells) * MaxSafeDistanceCells + 1;
-  static constexpr std::size_t kCoefficientCount = kSafetyCount > 256 ? kSafetyCount : 256;
+  static constexpr std::size_t kCoefficientCount = coefficient_count(MaxSafeDistanceCells, true);
   // Binary orders of x one page spans.
   static constexpr std::int32_t kPageBits = 192;
   // Pages are 14 bits (-8192 to 8191): x falls at most this many binary
@@ -69,18 +69,15 @@ class PagedHnnField {
   PagedHnnField() { clear(); }
 
   void set_params(const HnnParams& params) {
-    const double log2_b = std::log2(params.decay());
-    const double log2_m_over_a = std::log2(params.m / params.A);
-    diagonal_ = static_cast<float>(std::exp2(kDiagonalWeightExponent * log2_b));
+    const CoefficientRule rule(params);
+    diagonal_ = static_cast<float>(std::exp2(kDiagonalWeightExponent * rule.log2_b()));
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
       for (int k = 0; k < kDiagonalCount; ++k) diagonal_weight_[mask][k] = (mask & (1 << k)) ? diagonal_ : 0.0f;
     }
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
     offset_ = kTopExponent - 4 - input_.exponent;
     for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) {
-      const double d = std::sqrt(static_cast<double>(sq));
-      const bool near = d > 0.0 && d < params.dsafe_cells;
-      const double log2_coefficient = log2_m_over_a + (near ? (params.ks / d) * log2_b : 0.0);
+      const double log2_coefficient = rule.log2_coefficient(sq);
       coefficient_exact_[sq] = ExtFloat::from_log2(log2_coefficient);
       // A smaller coefficient could take a fast result below float's normal
       // range; -1 sends such cells to the exact update.
@@ -174,7 +171,6 @@ class PagedHnnField {
   }
   static std::int32_t page_of(std::uint16_t code) { return static_cast<std::int32_t>(code & kPageMask) - kPageBias; }
   static std::uint16_t code_of(std::int32_t page) { return static_cast<std::uint16_t>(page + kPageBias); }
-  static float rise_max(float a, float b) { return b > a ? b : a; }
   static std::size_t neighbour(std::size_t i, int k) {
     return static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + Shape::kOffset[k]);
   }
@@ -241,7 +237,7 @@ class PagedHnnField {
         const float* wd = weights[cell_flags >> cell_flag::kDiagonalShift];
         diagonal = (down[1] * wd[0] + up[1] * wd[1]) + (down[-1] * wd[2] + up[-1] * wd[3]);
       }
-      const float updated = (orthogonal + diagonal) * coefficients[coefficient_slot(dist_sq[i])];
+      const float updated = (orthogonal + diagonal) * coefficients[coefficient_slot<kCoefficientCount>(dist_sq[i])];
       const std::uint32_t bits = bits_of(updated);
       // Zero (no neighbour reached), outside the page's range, or a
       // coefficient that needs the exact update (negative): one unsigned
@@ -259,7 +255,7 @@ class PagedHnnField {
       // Same page, positive floats: the bit patterns order as the values.
       const std::uint32_t old_bits = bits_of(values[i]);
       if (old_bits >= bits) continue;
-      if (TrackRise) max_rise = rise_max(max_rise, old_bits == 0 ? HUGE_VALF : updated / values[i] - 1.0f);
+      if (TrackRise) max_rise = larger_rise(max_rise, old_bits == 0 ? HUGE_VALF : updated / values[i] - 1.0f);
       values[i] = updated;
     }
     return max_rise;
@@ -269,11 +265,6 @@ class PagedHnnField {
     ExtFloat x = ExtFloat::from_float(value_[i]);  // non-zero only with a set page
     if (!x.is_zero()) x.exponent -= kPageBits * page_of(page_[i]) + offset_;
     return x;
-  }
-
-  template <typename DistSq>
-  static std::size_t coefficient_slot(DistSq sq) {
-    return sq < kCoefficientCount ? static_cast<std::size_t>(sq) : kCoefficientCount - 1;
   }
 
   // Every neighbour read with a non-zero weight has `page` (a code's page
@@ -314,7 +305,7 @@ class PagedHnnField {
       lowest = page < lowest ? page : lowest;
       highest = page > highest ? page : highest;
     }
-    const float coefficient = coefficient_[coefficient_slot(sq)];
+    const float coefficient = coefficient_[coefficient_slot<kCoefficientCount>(sq)];
     if (highest - lowest > 1u || (bits_of(coefficient) >> 31) != 0) {
       return update_exact<TrackRise>(i, flags, sq, false, max_rise);
     }
@@ -358,7 +349,7 @@ class PagedHnnField {
       // Same page: the bit patterns order as the values.
       const std::uint32_t old_bits = bits_of(value_[i]);
       if (old_bits >= bits) return max_rise;
-      if (TrackRise) max_rise = rise_max(max_rise, old_bits == 0 ? HUGE_VALF : y / value_[i] - 1.0f);
+      if (TrackRise) max_rise = larger_rise(max_rise, old_bits == 0 ? HUGE_VALF : y / value_[i] - 1.0f);
       value_[i] = y;
       return max_rise;
     }
@@ -368,7 +359,9 @@ class PagedHnnField {
     ExtFloat candidate = ExtFloat::from_float(y);
     candidate.exponent -= kPageBits * page + offset_;
     if (!ext_less(old, candidate)) return max_rise;
-    if (TrackRise) max_rise = rise_max(max_rise, rise(old, candidate));
+    if (TrackRise)
+      max_rise =
+          larger_rise(max_rise, relative_rise(old.mantissa, old.exponent, candidate.mantissa, candidate.exponent));
     value_[i] = y;
     repage(i, page);
     return max_rise;
@@ -404,13 +397,15 @@ class PagedHnnField {
   float update_exact(std::size_t i, const std::uint8_t* flags, DistSqValue sq, bool is_target, float max_rise) {
     std::int32_t reference = 0;
     const ExtFloat sum = neighbour_sum(i, flags[i], reference);
-    ExtFloat updated = ext_multiply(sum, coefficient_exact_[coefficient_slot(sq)]);
+    ExtFloat updated = ext_multiply(sum, coefficient_exact_[coefficient_slot<kCoefficientCount>(sq)]);
     if (is_target) updated = ext_add(input_, updated);
     const std::uint16_t old_code = page_[i];
     if (!updated.is_zero()) {
       const ExtFloat old = to_ext(i);
       if (ext_less(old, updated)) {
-        if (TrackRise) max_rise = rise_max(max_rise, rise(old, updated));
+        if (TrackRise)
+          max_rise =
+              larger_rise(max_rise, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
         const bool set = !(old_code & kUnset);
         const std::int32_t page = page_for(updated, set ? page_of(old_code) : reference);
         value_[i] = in_page(updated, updated.exponent + kPageBits * page + offset_);
@@ -428,7 +423,7 @@ class PagedHnnField {
   float move_down(std::size_t i, float updated, std::uint32_t code, float max_rise) {
     const float old = value_[i];
     if (!(updated > old)) return max_rise;  // same page: compare as they are
-    if (TrackRise) max_rise = rise_max(max_rise, old == 0.0f ? HUGE_VALF : updated / old - 1.0f);
+    if (TrackRise) max_rise = larger_rise(max_rise, old == 0.0f ? HUGE_VALF : updated / old - 1.0f);
     value_[i] = onto_next_page(updated);
     repage(i, page_of(static_cast<std::uint16_t>(code)) + 1);
     return max_rise;
@@ -459,13 +454,6 @@ class PagedHnnField {
     const std::uint16_t field = static_cast<std::uint16_t>(page_[i] & kPageField);
     if (field & kUnset) return;
     if (neighbours_match(i, flags, field)) page_[i] = field;
-  }
-
-  static float rise(ExtFloat old, ExtFloat updated) {
-    if (old.is_zero()) return HUGE_VALF;
-    const std::int32_t gap = updated.exponent - old.exponent;
-    if (gap > 1) return HUGE_VALF;
-    return updated.mantissa / old.mantissa * (gap == 1 ? 2.0f : 1.0f) - 1.0f;
   }
 
   float value_[Shape::kPaddedCells] = {};

@@ -34,6 +34,7 @@
 #include "core/plan/distance_transform.h"
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
+#include "core/plan/hnn_coefficients.h"
 #include "core/plan/hnn_field.h"
 #include "core/plan/hnn_field_fixed.h"
 #include "core/plan/hnn_field_paged.h"
@@ -120,6 +121,10 @@ class Planner {
   using Storage = PlannerStorage<W, H, Memory, MaxSafeDistanceCells>;
   using DistSq = typename Storage::DistSq;
   using Path = PathBuffer<Index, MaxPathCells>;
+  static_assert(
+      is_potential_field<typename Storage::Field, DistSq>::value,
+      "a potential field provides set_params, clear, reset, map_changed, sweep<TrackRise, DistSq>, potential, "
+      "contribution and kExponentRangeBits (core/plan/hnn_coefficients.h, is_potential_field)");
   static constexpr int kWidth = W;
   static constexpr int kHeight = H;
   static constexpr int kMaxSafeDistanceCells = MaxSafeDistanceCells;

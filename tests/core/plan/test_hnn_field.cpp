@@ -147,3 +147,22 @@ TEST_CASE("The potential never underflows: a 385x385 maze with a 20,000-step pat
   CHECK(std::isfinite(planner->log_potential(corner)));
   CHECK(planner->log_potential(corner) < -20000.0);  // far below double's range, still exact
 }
+
+// The three layouts provide what the planner uses of a field; a type that
+// lacks an operation is not taken for one.
+namespace {
+struct FieldWithoutSweep {
+  using Index = std::uint16_t;
+  static constexpr double kExponentRangeBits = 1.0;
+  void set_params(const HnnParams&) {}
+  void clear() {}
+  void reset(std::size_t, std::size_t) {}
+  void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
+  ExtFloat potential(std::size_t) const { return ExtFloat{}; }
+  ExtFloat contribution(std::size_t, int) const { return ExtFloat{}; }
+};
+}  // namespace
+static_assert(is_potential_field<HnnField<16, 16, 8>, std::uint16_t>::value, "fast layout");
+static_assert(is_potential_field<FixedHnnField<16, 16, 8>, std::uint8_t>::value, "fixed-point layout");
+static_assert(is_potential_field<PagedHnnField<16, 16, 8>, std::uint8_t>::value, "paged-float layout");
+static_assert(!is_potential_field<FieldWithoutSweep, std::uint8_t>::value, "no sweep: not a field");
