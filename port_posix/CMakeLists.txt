@@ -17,6 +17,7 @@ add_library(safepath_posix STATIC
   cli/explore_command.cpp
   cli/bench_explore.cpp
   p2sim/robot_sim.cpp
+  p2sim/sim_pump.cpp
   serial/fd_serial.cpp
   serial/faulty_link.cpp
   serial/reopening_port.cpp

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "port_posix/cli/commands.h"
+#include "port_posix/cli/planner_capacity.h"
 #include "port_posix/explore/exploration.h"
 #include "port_posix/explore/explore_scene.h"
 #include "port_posix/maps/map_generators.h"
@@ -109,15 +110,12 @@ int run_bench_explore(bool json, bool include_large) {
   for (const World& w : worlds) {
     const std::vector<double> clearance = world_clearance(w.map);
     RunSummary hnn, shortest, bounded;
-    if (w.map.width <= 128 && w.map.height <= 128) {
-      hnn = run_hnn<128, 128>(w, clearance, 5.0, settings);
-      shortest = run_hnn<128, 128>(w, clearance, 0.0, settings);
-      bounded = run_hnn<128, 128>(w, clearance, 5.0, settings, kBenchSweepBound);
-    } else {
-      hnn = run_hnn<512, 512>(w, clearance, 5.0, settings);
-      shortest = run_hnn<512, 512>(w, clearance, 0.0, settings);
-      bounded = run_hnn<512, 512>(w, clearance, 5.0, settings, kBenchSweepBound);
-    }
+    with_capacity_for<512>(w.map.width, w.map.height, [&](auto capacity) {
+      constexpr int kCells = decltype(capacity)::value;
+      hnn = run_hnn<kCells, kCells>(w, clearance, 5.0, settings);
+      shortest = run_hnn<kCells, kCells>(w, clearance, 0.0, settings);
+      bounded = run_hnn<kCells, kCells>(w, clearance, 5.0, settings, kBenchSweepBound);
+    });
     const RunSummary dstar = run_dstar(w, clearance, settings);
     for (const RunSummary* s : std::vector<const RunSummary*>{&hnn, &shortest, &bounded, &dstar}) {
       if (s->status != "reached" || s->collisions) exit_code = kExitNoPath;

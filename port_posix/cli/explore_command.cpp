@@ -250,9 +250,10 @@ int run_explore_command(int argc, char** argv) {
     return kExitUsage;
   }
   const GridMap& world = loaded.map;
-  if (world.width <= 128 && world.height <= 128) return explore_with<128, 128>(world, o);
-  if (world.width <= 512 && world.height <= 512) return explore_with<512, 512>(world, o);
-  return explore_with<1024, 1024>(world, o);
+  return with_capacity_for(world.width, world.height, [&](auto capacity) {
+    constexpr int kCells = decltype(capacity)::value;
+    return explore_with<kCells, kCells>(world, o);
+  });
 }
 
 }  // namespace safepath::posix

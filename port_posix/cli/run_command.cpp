@@ -11,6 +11,7 @@
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/plan_options.h"
+#include "port_posix/cli/planner_capacity.h"
 #include "port_posix/cli/stop_signal.h"
 #include "port_posix/firmware/robot_firmware.h"
 #include "port_posix/output/printable.h"
@@ -268,10 +269,11 @@ int run_run_command(int argc, char** argv) {
   MonotonicClock clock;
   ReopeningPort port(opener, clock, opened);
   install_stop_handlers();
-  const int code =
-      size.x <= 128 && size.y <= 128
-          ? run_loop<128, 128>(port, clock, config, *robot, match, query.start, query.goal, csv, limits, port_name)
-          : run_loop<512, 512>(port, clock, config, *robot, match, query.start, query.goal, csv, limits, port_name);
+  const int code = with_capacity_for<512>(size.x, size.y, [&](auto capacity) {
+    constexpr int kCells = decltype(capacity)::value;
+    return run_loop<kCells, kCells>(port, clock, config, *robot, match, query.start, query.goal, csv, limits,
+                                    port_name);
+  });
   if (csv != stdout) std::fclose(csv);
   return code;
 }

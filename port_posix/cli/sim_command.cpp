@@ -15,6 +15,7 @@
 #include "port_posix/cli/plan_options.h"
 #include "port_posix/cli/stop_signal.h"
 #include "port_posix/p2sim/robot_sim.h"
+#include "port_posix/p2sim/sim_pump.h"
 #include "port_posix/serial/fd_serial.h"
 #include "port_posix/serial/posix_clock.h"
 #include "port_posix/worlds/bundled_world.h"
@@ -91,25 +92,16 @@ void serve(FdSerialPort& port, RobotSim& sim, bool tcp, int server_fd, const Ser
   const std::uint64_t t0 = clock.now_us();
   std::uint64_t next = 0;
   std::uint64_t last_heard = 0;
-  std::uint8_t buffer[4096];
   sim.reset_link(0);
   while (!g_stop_requested) {
     next += 10000;
     clock.wait_until_us(t0 + next);
     if (tcp) refuse_waiting_clients(server_fd);
-    const hal::SerialResult r = port.read(buffer, sizeof buffer);
-    if (r.status != hal::SerialStatus::ok && tcp) return;
-    if (r.bytes) {
-      sim.receive(buffer, r.bytes, next);
-      last_heard = next;
-    }
+    const hal::SerialResult heard = feed_robot_sim(sim, port, next);
+    if (heard.status != hal::SerialStatus::ok && tcp) return;
+    if (heard.bytes) last_heard = next;
     sim.advance(next);
-    auto& out = sim.outgoing();
-    if (!out.empty()) {
-      const hal::SerialResult w = port.write(out.data(), out.size());
-      if (w.status != hal::SerialStatus::ok && tcp) return;
-      out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(w.bytes));
-    }
+    if (drain_robot_sim(sim, port).status != hal::SerialStatus::ok && tcp) return;
     if (!tcp) continue;
     if (sim.close_requested()) return;  // as MobileSim: CLOSE ends the TCP session
     if (sim.link() == RobotSim::Link::waiting && next > limits.handshake_timeout_us) {

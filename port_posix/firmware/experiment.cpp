@@ -6,8 +6,10 @@
 #include <fstream>
 #include <memory>
 
+#include "port_posix/cli/planner_capacity.h"
 #include "port_posix/firmware/robot_firmware.h"
 #include "port_posix/p2sim/robot_sim.h"
+#include "port_posix/p2sim/sim_pump.h"
 #include "port_posix/serial/fd_serial.h"
 #include "port_posix/serial/posix_clock.h"
 
@@ -112,7 +114,6 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   ExperimentLeg leg;
   std::uint64_t leg_start_us = 0;
   std::uint64_t sim_us = 0;
-  std::uint8_t buffer[4096];
   const std::uint64_t limit_us = static_cast<std::uint64_t>(o.leg_time_limit_s * 1e6);
   int leg_index = 0;
   while (true) {
@@ -124,11 +125,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
         report.period_jitter_us_max = std::max(report.period_jitter_us_max, std::fabs(late));
     }
     // Robot side: bytes from the pty, physics, bytes back.
-    for (int reads = 0; reads < 16; ++reads) {
-      const hal::SerialResult r = robot_end.read(buffer, sizeof buffer);
-      if (r.bytes == 0) break;
-      sim.receive(buffer, r.bytes, sim_us);
-    }
+    (void)feed_robot_sim(sim, robot_end, sim_us);
     const std::uint32_t contacts_before = sim.contacts();
     const double speed_before_mm_s = sim.speed_mm_s();
     sim.advance(sim_us);
@@ -153,14 +150,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       c.plan_crossed = plan_crosses_obstacle(firmware->navigator().planner(), world);
       report.contacts.push_back(c);
     }
-    auto& out = sim.outgoing();
-    std::size_t sent = 0;
-    while (sent < out.size()) {
-      const hal::SerialResult w = robot_end.write(out.data() + sent, out.size() - sent);
-      if (w.status != hal::SerialStatus::ok || w.bytes == 0) break;
-      sent += w.bytes;
-    }
-    out.erase(out.begin(), out.begin() + static_cast<std::ptrdiff_t>(sent));
+    (void)drain_robot_sim(sim, robot_end);
     if (faults) faulty.pump();
     standing.push_back(std::fabs(sim.speed_mm_s()) < 1.0 && std::fabs(sim.turn_rate_deg_s()) < 0.5 ? 1 : 0);
     const Point2 here = map_point(sim.pose());
@@ -276,8 +266,12 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
 }  // namespace
 
 ExperimentReport run_experiment(const GridMap& world, Cell start, Cell goal, const ExperimentOptions& options) {
-  if (world.width <= 128 && world.height <= 128) return run_with<128, 128>(world, start, goal, options);
-  if (world.width <= 512 && world.height <= 512) return run_with<512, 512>(world, start, goal, options);
+  if (world.width <= 512 && world.height <= 512) {
+    return with_capacity_for<512>(world.width, world.height, [&](auto capacity) {
+      constexpr int kCells = decltype(capacity)::value;
+      return run_with<kCells, kCells>(world, start, goal, options);
+    });
+  }
   ExperimentReport r;
   r.status = "setup_error";
   r.error = "worlds larger than 512x512 cells are not supported by the firmware build";

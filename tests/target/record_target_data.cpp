@@ -25,6 +25,7 @@
 #include "port_posix/maps/grid_map.h"
 #include "port_posix/maps/map_generators.h"
 #include "port_posix/p2sim/robot_sim.h"
+#include "port_posix/p2sim/sim_pump.h"
 #include "port_posix/serial/memory_serial.h"
 #include "tests/target/recording.h"
 
@@ -155,18 +156,11 @@ std::string recorded_run() {
   std::vector<RecordedReading> readings;
   std::ostringstream ticks;
   std::size_t robot_mark = 0, tick_count = 0;
-  std::uint8_t buffer[4096];
   for (std::uint64_t sim_us = kSimStepUs; tick_count < kMaxTicks; sim_us += kSimStepUs) {
-    for (;;) {
-      const hal::SerialResult r = link.b.read(buffer, sizeof buffer);
-      if (r.bytes == 0) break;
-      sim.receive(buffer, r.bytes, sim_us);
-    }
+    (void)posix::feed_robot_sim(sim, link.b, sim_us);
     sim.advance(sim_us);
-    auto& out = sim.outgoing();
-    robot_stream.insert(robot_stream.end(), out.begin(), out.end());
-    (void)link.b.write(out.data(), out.size());
-    out.clear();
+    robot_stream.insert(robot_stream.end(), sim.outgoing().begin(), sim.outgoing().end());
+    (void)posix::drain_robot_sim(sim, link.b);
     if (sim_us % app::kTickPeriodUs != 0) continue;
     const std::size_t client_mark = link.a_to_b->size();
     const app::FirmwareTick t = firmware->tick(sim_us);
