@@ -43,8 +43,8 @@ inline FollowerCommand follow(const GridPose& pose, double target_x_m, double ta
     return out;
   }
   const double bearing = std::atan2(target_y_m - pose.y_m, target_x_m - pose.x_m);
-  const double error = wrap_angle(bearing - pose.heading_rad);        // > 0: target towards +y (to the robot's right)
-  double turn_deg_s = -c.turn_gain_per_s * error * 180.0 / kPiValue;  // CCW positive turns towards -y
+  const double error = wrap_angle(bearing - pose.heading_rad);  // > 0: target towards +y (to the robot's right)
+  double turn_deg_s = ccw_deg_s_from_map_rad_s(c.turn_gain_per_s * error);
   if (turn_deg_s > c.max_turn_deg_s) turn_deg_s = c.max_turn_deg_s;
   if (turn_deg_s < -c.max_turn_deg_s) turn_deg_s = -c.max_turn_deg_s;
   double speed = 0.0;

@@ -2,7 +2,10 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+
+#include "port_posix/cli/commands.h"
 
 namespace safepath::posix {
 
@@ -62,6 +65,11 @@ bool parse_seed(const std::string& text, std::uint32_t& out) {
   if (!parse_unsigned(text, value) || value > 0xFFFFFFFFul) return false;
   out = static_cast<std::uint32_t>(value);
   return true;
+}
+
+int command_usage_error(const char* command, const std::string& message) {
+  std::fprintf(stderr, "safepath %s: %s (see 'safepath %s --help')\n", command, message.c_str(), command);
+  return kExitUsage;
 }
 
 }  // namespace safepath::posix

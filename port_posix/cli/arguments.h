@@ -39,4 +39,8 @@ bool parse_unsigned(const std::string& text, unsigned long& out);
 // A --seed value: a whole number from 0 to 2^32 - 1.
 bool parse_seed(const std::string& text, std::uint32_t& out);
 
+// "safepath COMMAND: MESSAGE (see 'safepath COMMAND --help')" on stderr;
+// returns the usage exit status.
+int command_usage_error(const char* command, const std::string& message);
+
 }  // namespace safepath::posix

@@ -52,10 +52,7 @@ void print_demo_help(std::FILE* out) {
                hnn_options_help());
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "safepath demo: %s (see 'safepath demo --help')\n", message.c_str());
-  return kExitUsage;
-}
+int usage_error(const std::string& message) { return command_usage_error("demo", message); }
 
 }  // namespace
 

@@ -45,10 +45,7 @@ void print_eval_help(std::FILE* out) {
                "completed with no contact; 1 otherwise; 2 bad usage.\n");
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "safepath eval: %s (see 'safepath eval --help')\n", message.c_str());
-  return kExitUsage;
-}
+int usage_error(const std::string& message) { return command_usage_error("eval", message); }
 
 std::string leg_text(const ExperimentReport& r, std::size_t k) {
   if (k >= r.legs.size()) return "-";

@@ -56,10 +56,7 @@ void print_explore_help(std::FILE* out) {
                hnn_options_help());
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "safepath explore: %s (see 'safepath explore --help')\n", message.c_str());
-  return kExitUsage;
-}
+int usage_error(const std::string& message) { return command_usage_error("explore", message); }
 
 int parse_explore_options(int argc, char** argv, ExploreOptions& o) {
   Arguments args(argc, argv, 2);

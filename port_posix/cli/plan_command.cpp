@@ -51,10 +51,7 @@ void print_plan_help(std::FILE* out) {
                hnn_options_help());
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "safepath plan: %s (see 'safepath plan --help')\n", message.c_str());
-  return kExitUsage;
-}
+int usage_error(const std::string& message) { return command_usage_error("plan", message); }
 
 // Parses argv; returns -1 to go on, else the exit code.
 int parse_plan_options(int argc, char** argv, PlanOptions& o) {

@@ -61,10 +61,7 @@ void print_run_help(std::FILE* out) {
                hnn_options_help());
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "safepath run: %s (see 'safepath run --help')\n", message.c_str());
-  return kExitUsage;
-}
+int usage_error(const std::string& message) { return command_usage_error("run", message); }
 
 struct RunLimits {
   double max_time_s = 600.0;

@@ -56,10 +56,7 @@ void print_sim_help(std::FILE* out) {
                "  -h, --help         this text\n");
 }
 
-int usage_error(const std::string& message) {
-  std::fprintf(stderr, "safepath sim: %s (see 'safepath sim --help')\n", message.c_str());
-  return kExitUsage;
-}
+int usage_error(const std::string& message) { return command_usage_error("sim", message); }
 
 struct ServeLimits {
   std::uint64_t handshake_timeout_us = 10000000;
@@ -198,8 +195,8 @@ int run_sim_command(int argc, char** argv) {
   }
   install_stop_handlers();
   RobotSim sim(world, config,
-               TruePose{(s.x + 0.5) * config.resolution_m,
-                        world.height * config.resolution_m - (s.y + 0.5) * config.resolution_m, 0.0});
+               map_to_world(GridPose{(s.x + 0.5) * config.resolution_m, (s.y + 0.5) * config.resolution_m, 0.0},
+                            world.height * config.resolution_m));
   if (use_pty) {
     const OpenResult pty = open_pty_master();
     if (pty.fd < 0) {

@@ -70,7 +70,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   sim_config.stuck_disc = o.stuck_disc;
   if (o.sonar_faults) sim_config.sonar_faults = SonarFaults::harsh();
   sim_config.stuck_range_mm = o.stuck_range_mm;
-  const TruePose start_pose{(start.x + 0.5) * res, world.height * res - (start.y + 0.5) * res, 0.0};
+  const double world_height_m = world.height * res;
+  const TruePose start_pose = map_to_world(GridPose{(start.x + 0.5) * res, (start.y + 0.5) * res, 0.0}, world_height_m);
   RobotSim sim(world, sim_config, start_pose);
   MonotonicClock wall;
   SimulatedClock simulated;
@@ -107,7 +108,10 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   std::vector<std::uint8_t> ever_obstacle(static_cast<std::size_t>(world.width) * world.height, 0);
   report.min_clearance_m = sim.clearance_m();
   std::uint64_t next_snapshot_us = 0;
-  auto map_point = [&](const TruePose& p) { return Point2{p.x_m, world.height * res - p.y_m}; };
+  auto map_point = [&](const TruePose& p) {
+    const GridPose m = world_to_map(p, world_height_m);
+    return Point2{m.x_m, m.y_m};
+  };
   report.trajectory.push_back(map_point(sim.pose()));
   report.closest_at = report.trajectory.back();
   report.leg_starts.push_back(0);
@@ -135,7 +139,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       c.at = map_point(sim.pose());
       const NearestObstacle nearest = sim.nearest_obstacle();
       c.touched = map_point(TruePose{nearest.x_m, nearest.y_m, 0.0});
-      const double heading_map = -sim.pose().theta_rad;  // y down: clockwise as drawn
+      const double heading_map = world_to_map(sim.pose(), world_height_m).heading_rad;
       c.heading_deg = heading_map * 180.0 / kPiValue;
       c.speed_mm_s = speed_before_mm_s;
       const double to_touched = std::atan2(c.touched.y - c.at.y, c.touched.x - c.at.x);

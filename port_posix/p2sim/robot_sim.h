@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/nav/grid_pose.h"
 #include "hal/p2os/packet.h"
 #include "hal/p2os/robot_params.h"
 #include "hal/p2os/sip.h"
@@ -51,13 +52,10 @@ struct SimConfig {
   double stuck_range_mm = 0.0;
 };
 
-// Ground truth, in the world frame: metres, X east (map column), Y north,
-// theta counter-clockwise from east. map_y = height * resolution - Y.
-struct TruePose {
-  double x_m = 0.0;
-  double y_m = 0.0;
-  double theta_rad = 0.0;
-};
+// Ground truth, in the world frame (core/nav/grid_pose.h): metres, X east
+// (map column), Y north, theta counter-clockwise from east;
+// world_to_map(pose, height * resolution) is the map pose.
+using TruePose = WorldPose;
 
 struct NearestObstacle {
   double distance_m = 0.0;  // 2.0 when nothing is within 2 m

@@ -143,8 +143,9 @@ std::string recorded_run() {
   const Cell start{5, 5}, goal{88, 78};
   posix::SimConfig sim_config;
   sim_config.resolution_m = res;
-  posix::RobotSim sim(office.map, sim_config,
-                      posix::TruePose{(start.x + 0.5) * res, office.map.height * res - (start.y + 0.5) * res, 0.0});
+  posix::RobotSim sim(
+      office.map, sim_config,
+      map_to_world(GridPose{(start.x + 0.5) * res, (start.y + 0.5) * res, 0.0}, office.map.height * res));
   posix::MemorySerialPair link;  // a: the firmware's end, b: the robot's
   auto robot = std::make_unique<firmware::FirmwareRobot>(link.a, hal::p2os::kP2dx);
   auto firmware = std::make_unique<firmware::FirmwareLoopFor<Memory>>(*robot);
