@@ -26,7 +26,9 @@ class Sonar {
   // Copies the readings that arrived since the last call (at most capacity).
   [[nodiscard]] virtual SonarStatus take_readings(SonarReading* out, std::size_t capacity, std::size_t& count) = 0;
   virtual std::size_t disc_count() const = 0;
-  virtual SonarMount mount(std::size_t disc) const = 0;
+  // The discs' mounting, disc_count() entries indexed by disc number; the
+  // table lives as long as the sonar (the loop keeps the pointer).
+  virtual const SonarMount* mounts() const = 0;
 
  protected:
   // Not virtual: implementations are never deleted through the interface,

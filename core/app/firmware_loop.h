@@ -50,11 +50,11 @@ class FirmwareLoop {
   explicit FirmwareLoop(Robot& robot) : FirmwareLoop(robot, robot, robot) {}
 
   ParamCheck configure(const NavigatorConfig& config) { return navigator_.configure(config); }
-  // Reads the sonar geometry (at most kMaxSonarDiscs discs) and opens the link.
+  // Takes the sonar geometry (at most kMaxSonarDiscs discs) and opens the link.
   void start(std::uint64_t now_us, const GridPose& origin) {
     const std::size_t discs = sonar_.disc_count();
     mount_count_ = discs < kMaxSonarDiscs ? discs : kMaxSonarDiscs;
-    for (std::size_t d = 0; d < mount_count_; ++d) mounts_[d] = sonar_.mount(d);
+    mounts_ = sonar_.mounts();
     navigator_.set_origin(origin);
     link_.open(now_us);
   }
@@ -93,7 +93,7 @@ class FirmwareLoop {
   LinkT& link_;
   SonarT& sonar_;
   DriveT& drive_;
-  SonarMount mounts_[kMaxSonarDiscs] = {};
+  const SonarMount* mounts_ = nullptr;
   std::size_t mount_count_ = 0;
   NavigatorType navigator_;
 };

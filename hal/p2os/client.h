@@ -216,9 +216,7 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
     return count ? SonarStatus::ok : SonarStatus::no_data;
   }
   std::size_t disc_count() const override { return params_.sonar_count; }
-  SonarMount mount(std::size_t disc) const override {
-    return disc < params_.sonar_count ? params_.sonar[disc] : SonarMount{0, 0, 0};
-  }
+  const SonarMount* mounts() const override { return params_.sonar; }
   std::uint32_t dropped_readings() const { return dropped_readings_; }
 
  private:

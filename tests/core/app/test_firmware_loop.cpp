@@ -109,12 +109,20 @@ class WiredLink final : public hal::RobotLink {
 // each per call, cast against the world.
 class WiredSonar final : public hal::Sonar {
  public:
-  explicit WiredSonar(const WiredWorld& world) : world_(world) {}
+  explicit WiredSonar(const WiredWorld& world) : world_(world) {
+    for (std::size_t disc = 0; disc < kDiscs; ++disc) {
+      const double heading_deg = -150.0 + 300.0 * static_cast<double>(disc) / (kDiscs - 1);
+      const double a = heading_deg * kPiValue / 180.0;
+      mounts_[disc] = SonarMount{static_cast<std::int16_t>(std::lround(200.0 * std::cos(a))),
+                                 static_cast<std::int16_t>(std::lround(200.0 * std::sin(a))),
+                                 static_cast<std::int16_t>(heading_deg)};
+    }
+  }
   hal::SonarStatus take_readings(SonarReading* out, std::size_t capacity, std::size_t& count) override {
     const GridPose p = world_.pose();
     count = 0;
     for (std::size_t d = 0; d < kDiscs && count < capacity; ++d) {
-      const SonarMount m = mount(d);
+      const SonarMount m = mounts_[d];
       const GridPose sensor =
           from_odometry(p, m.x_mm, m.y_mm, static_cast<double>(m.heading_deg));  // the disc's pose in the map
       double range_m = 0.0;
@@ -128,19 +136,16 @@ class WiredSonar final : public hal::Sonar {
     return hal::SonarStatus::ok;
   }
   std::size_t disc_count() const override { return kDiscs; }
-  SonarMount mount(std::size_t disc) const override {
+  const SonarMount* mounts() const override {
     ++mount_calls;
-    const double heading_deg = -150.0 + 300.0 * static_cast<double>(disc) / (kDiscs - 1);
-    const double a = heading_deg * kPiValue / 180.0;
-    return SonarMount{static_cast<std::int16_t>(std::lround(200.0 * std::cos(a))),
-                      static_cast<std::int16_t>(std::lround(200.0 * std::sin(a))),
-                      static_cast<std::int16_t>(heading_deg)};
+    return mounts_;
   }
   static constexpr std::size_t kDiscs = 12;
   mutable int mount_calls = 0;
 
  private:
   const WiredWorld& world_;
+  SonarMount mounts_[kDiscs] = {};
 };
 
 class WiredDrive final : public hal::Drive {
@@ -184,8 +189,8 @@ TEST_CASE("Firmware loop drives a directly wired robot through the HAL interface
   NavigatorConfig config;
   REQUIRE(loop.configure(config) == ParamCheck::ok);
   loop.start(0, world.origin);
-  CHECK(sonar.mount_calls == static_cast<int>(WiredSonar::kDiscs));  // the geometry is read once, at start
-  loop.set_goal(Cell{34, 24});                                       // beyond the wall, through the gap
+  CHECK(sonar.mount_calls == 1);  // the geometry is taken once, at start
+  loop.set_goal(Cell{34, 24});    // beyond the wall, through the gap
 
   const double radius_m = config.robot_radius_mm * 1e-3;
   double closest_m = 1e9;

@@ -71,7 +71,8 @@ TEST_CASE("The three frames agree: odometry, map and world", "[nav][pose][frames
   }
 }
 
-TEST_CASE("World and map poses convert exactly both ways, and a left turn is a positive command", "[nav][pose][frames]") {
+TEST_CASE("World and map poses convert exactly both ways, and a left turn is a positive command",
+          "[nav][pose][frames]") {
   const WorldPose w{1.25, 3.5, 0.75};
   const GridPose m = world_to_map(w, 10.0);
   CHECK(m.x_m == 1.25);
