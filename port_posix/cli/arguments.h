@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,21 @@ class Arguments {
   // The value after an option; sets error() when missing.
   bool value_of(const std::string& option, std::string& out);
 
+  // The option loop every command runs: the next option, or false at the
+  // end, after an error, or when it was -h/--help (the help is printed to
+  // stdout and help_shown() is true: the command exits with status 0).
+  bool next_option(std::string& option, void (*print_help)(std::FILE*)) {
+    if (empty() || !error_.empty() || help_shown_) return false;
+    option = next();
+    if (option == "-h" || option == "--help") {
+      print_help(stdout);
+      help_shown_ = true;
+      return false;
+    }
+    return true;
+  }
+  bool help_shown() const { return help_shown_; }
+
   const std::string& error() const { return error_; }
   // The message may quote what the user typed: it is kept printable and short.
   void fail(const std::string& message) {
@@ -31,6 +47,7 @@ class Arguments {
   std::vector<std::string> args_;
   std::size_t position_ = 0;
   std::string error_;
+  bool help_shown_ = false;
 };
 
 bool parse_cell(const std::string& text, Cell& out);      // "X,Y"

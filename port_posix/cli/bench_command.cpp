@@ -145,13 +145,9 @@ int run_bench_command(int argc, char** argv) {
   bool explore = false;
   bool quick = false;
   unsigned long repetitions = 21;
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_bench_help)) {
     std::string value;
-    if (option == "-h" || option == "--help") {
-      print_bench_help(stdout);
-      return kExitOk;
-    }
     if (parse_hnn_option(option, args, params, map_options)) continue;
     if (parse_query_option(option, args, query)) continue;
     if (option == "--repeat") {
@@ -168,6 +164,7 @@ int run_bench_command(int argc, char** argv) {
       args.fail("unknown option '" + option + "'");
     }
   }
+  if (args.help_shown()) return kExitOk;
   if (args.error().empty() && !query.map_path.empty() && (!query.have_start || !query.have_goal)) {
     args.fail("--map needs --start and --goal");
   }

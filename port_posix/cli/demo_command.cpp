@@ -64,13 +64,9 @@ int run_demo_command(int argc, char** argv) {
   std::string svg_path = "safepath-demo.svg";
   std::string csv_path = "safepath-demo.csv";
   bool json = false;
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_demo_help)) {
     std::string value;
-    if (option == "-h" || option == "--help") {
-      print_demo_help(stdout);
-      return kExitOk;
-    }
     if (option == "--world") {
       args.value_of(option, query.map_path);
       continue;
@@ -114,6 +110,7 @@ int run_demo_command(int argc, char** argv) {
       args.fail("unknown option '" + option + "'");
     }
   }
+  if (args.help_shown()) return kExitOk;
   if (!args.error().empty()) return usage_error(args.error());
   if (!query.have_start) query.start = {5, 5};
   if (!query.have_goal) query.goal = {88, 78};

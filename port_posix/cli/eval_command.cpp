@@ -70,14 +70,10 @@ int run_eval_command(int argc, char** argv) {
   bool json = false;
   std::uint32_t suite_seed = 1;
   std::string save_worlds_dir;
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_eval_help)) {
     std::string value;
     unsigned long n = 0;
-    if (option == "-h" || option == "--help") {
-      print_eval_help(stdout);
-      return kExitOk;
-    }
     if (option == "--seeds") {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 1000) {
@@ -114,6 +110,7 @@ int run_eval_command(int argc, char** argv) {
       args.fail("unknown option '" + option + "'");
     }
   }
+  if (args.help_shown()) return kExitOk;
   if (!args.error().empty()) return usage_error(args.error());
 
   const CampaignSuite suite = campaign_suite("", suite_seed);

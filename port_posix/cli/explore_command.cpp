@@ -56,17 +56,11 @@ void print_explore_help(std::FILE* out) {
                hnn_options_help());
 }
 
-int usage_error(const std::string& message) { return command_usage_error("explore", message); }
-
 int parse_explore_options(int argc, char** argv, ExploreOptions& o) {
   Arguments args(argc, argv, 2);
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_explore_help)) {
     std::string value;
-    if (option == "-h" || option == "--help") {
-      print_explore_help(stdout);
-      return kExitOk;
-    }
     if (parse_hnn_option(option, args, o.params, o.map_options)) continue;
     unsigned long n = 0;
     if (parse_query_option(option, args, o.query)) continue;
@@ -111,10 +105,7 @@ int parse_explore_options(int argc, char** argv, ExploreOptions& o) {
       args.fail("unknown option '" + option + "'");
     }
   }
-  if (!args.error().empty()) return usage_error(args.error());
-  const std::string missing = missing_query_part(o.query);
-  if (!missing.empty()) return usage_error(missing);
-  return -1;
+  return query_options_outcome(args, o.query, "explore");
 }
 
 template <int W, int H>

@@ -56,13 +56,9 @@ int usage_error(const std::string& message) { return command_usage_error("plan",
 // Parses argv; returns -1 to go on, else the exit code.
 int parse_plan_options(int argc, char** argv, PlanOptions& o) {
   Arguments args(argc, argv, 2);
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_plan_help)) {
     std::string value;
-    if (option == "-h" || option == "--help") {
-      print_plan_help(stdout);
-      return kExitOk;
-    }
     if (parse_hnn_option(option, args, o.params, o.map_options)) continue;
     if (parse_query_option(option, args, o.query)) continue;
     if (option == "--sweeps") {
@@ -82,10 +78,7 @@ int parse_plan_options(int argc, char** argv, PlanOptions& o) {
       args.fail("unknown option '" + option + "'");
     }
   }
-  if (!args.error().empty()) return usage_error(args.error());
-  const std::string missing = missing_query_part(o.query);
-  if (!missing.empty()) return usage_error(missing);
-  return -1;
+  return query_options_outcome(args, o.query, "plan");
 }
 
 template <typename P>

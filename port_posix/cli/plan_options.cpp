@@ -1,5 +1,7 @@
 #include "port_posix/cli/plan_options.h"
 
+#include "port_posix/cli/commands.h"
+
 namespace safepath::posix {
 
 bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& params, MapLoadOptions& map_options) {
@@ -48,6 +50,14 @@ std::string missing_query_part(const MapQuery& query) {
   if (!query.have_start) return "--start is required";
   if (!query.have_goal) return "--goal is required";
   return {};
+}
+
+int query_options_outcome(const Arguments& args, const MapQuery& query, const char* command) {
+  if (args.help_shown()) return kExitOk;
+  if (!args.error().empty()) return command_usage_error(command, args.error());
+  const std::string missing = missing_query_part(query);
+  if (!missing.empty()) return command_usage_error(command, missing);
+  return -1;
 }
 
 const char* hnn_options_help() {

@@ -23,6 +23,10 @@ struct MapQuery {
 bool parse_query_option(const std::string& option, Arguments& args, MapQuery& query);
 // The first missing piece of a query ("--map is required"), or empty.
 std::string missing_query_part(const MapQuery& query);
+// After a map-query command's option loop: the exit status when it must
+// stop now (0 after --help, the usage status after an error or a missing
+// part, reported as `safepath COMMAND: ...`), else -1 to go on.
+int query_options_outcome(const Arguments& args, const MapQuery& query, const char* command);
 
 // Consumes one HNN or map option if `option` is one (--A --m --I --ks --dsafe
 // --robot-radius --pgm-threshold); true when it was.

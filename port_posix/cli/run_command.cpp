@@ -176,13 +176,9 @@ int run_run_command(int argc, char** argv) {
   RunLimits limits;
   const hal::p2os::RobotParams* robot = &hal::p2os::kP2dx;
   hal::p2os::RobotMatch match = hal::p2os::RobotMatch::same_subclass;
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_run_help)) {
     std::string value;
-    if (option == "-h" || option == "--help") {
-      print_run_help(stdout);
-      return kExitOk;
-    }
     if (option != "--map" && parse_query_option(option, args, query)) continue;
     if (parse_hnn_option(option, args, config.hnn, unused)) continue;
     if (option == "--port") {
@@ -224,6 +220,7 @@ int run_run_command(int argc, char** argv) {
       args.fail("unknown option '" + option + "'");
     }
   }
+  if (args.help_shown()) return kExitOk;
   if (!args.error().empty()) return usage_error(args.error());
   if (port_name.empty()) return usage_error("--port is required");
   if (!query.have_goal) return usage_error("--goal is required");

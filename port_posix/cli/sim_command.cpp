@@ -129,13 +129,9 @@ int run_sim_command(int argc, char** argv) {
   std::string listen = "127.0.0.1:8101";
   bool use_pty = false;
   ServeLimits limits;
-  while (!args.empty() && args.error().empty()) {
-    const std::string option = args.next();
+  std::string option;
+  while (args.next_option(option, print_sim_help)) {
     std::string value;
-    if (option == "-h" || option == "--help") {
-      print_sim_help(stdout);
-      return kExitOk;
-    }
     if (option == "--world") {
       args.value_of(option, query.map_path);
     } else if (option == "--start") {
@@ -175,6 +171,7 @@ int run_sim_command(int argc, char** argv) {
       args.fail("unknown option '" + option + "'");
     }
   }
+  if (args.help_shown()) return kExitOk;
   if (!args.error().empty()) return usage_error(args.error());
   const auto colon = listen.rfind(':');
   unsigned long tcp_port = 0;
