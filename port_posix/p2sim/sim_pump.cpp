@@ -34,11 +34,4 @@ hal::SerialResult drain_robot_sim(RobotSim& sim, hal::SerialPort& port) {
   return total;
 }
 
-hal::SerialStatus pump_robot_sim(RobotSim& sim, hal::SerialPort& port, std::uint64_t now_us) {
-  const hal::SerialResult in = feed_robot_sim(sim, port, now_us);
-  sim.advance(now_us);
-  const hal::SerialResult out = drain_robot_sim(sim, port);
-  return in.status != hal::SerialStatus::ok ? in.status : out.status;
-}
-
 }  // namespace safepath::posix

@@ -1,7 +1,8 @@
 // The simulated robot's end of a serial link, written once for every
 // caller (the demo and campaign experiment, `safepath sim`, the recorder
 // of the on-target golden data): what the client sent goes into the
-// simulator, the simulator runs, what it produced goes back.
+// simulator (feed), the caller advances it (and may look at it), what it
+// produced goes back (drain).
 #pragma once
 
 #include <cstddef>
@@ -21,8 +22,5 @@ hal::SerialResult feed_robot_sim(RobotSim& sim, hal::SerialPort& port, std::uint
 // the rest stays queued for the next call. Returns the bytes sent and the
 // first status that is not ok (else ok).
 hal::SerialResult drain_robot_sim(RobotSim& sim, hal::SerialPort& port);
-
-// One step: feed, advance to now_us, drain. ok when both sides were.
-hal::SerialStatus pump_robot_sim(RobotSim& sim, hal::SerialPort& port, std::uint64_t now_us);
 
 }  // namespace safepath::posix
