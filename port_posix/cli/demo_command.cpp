@@ -153,6 +153,8 @@ int run_demo_command(int argc, char** argv) {
     j.key("min_clearance_m").value(report.min_clearance_m, 3);
     j.key("min_body_clearance_m").value(report.min_clearance_m, 3);  // the robot's disc edge to the true world
     write_contacts(j, report.contacts);
+    j.key("closest");
+    write_contact(j, report.closest);
     j.key("overruns").value(static_cast<unsigned>(report.overruns));
     j.key("tick_us_median").value(report.tick_us_median, 1);
     j.key("tick_us_max").value(report.tick_us_max, 1);

@@ -166,6 +166,8 @@ int run_eval_command(int argc, char** argv) {
       j.key("collisions").value(static_cast<unsigned>(r.collisions));
       j.key("min_body_clearance_m").value(r.min_clearance_m, 3);
       write_contacts(j, r.contacts);
+      j.key("closest");
+      write_contact(j, r.closest);
       j.key("plan_through_obstacle_ticks").value(static_cast<unsigned>(r.plan_through_obstacle_ticks));
       j.key("ticks")
           .value(r.ticks)

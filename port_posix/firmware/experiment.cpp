@@ -133,7 +133,9 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     const std::uint32_t contacts_before = sim.contacts();
     const double speed_before_mm_s = sim.speed_mm_s();
     sim.advance(sim_us);
-    if (sim.contacts() > contacts_before && report.contacts.size() < 8) {
+    // Where the robot came closest, described like a contact (what the
+    // learned map and the plan held there at that moment).
+    const auto describe = [&](double speed_mm_s) {
       ContactReport c;
       c.time_s = static_cast<double>(sim_us) * 1e-6;
       c.at = map_point(sim.pose());
@@ -141,7 +143,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       c.touched = map_point(TruePose{nearest.x_m, nearest.y_m, 0.0});
       const double heading_map = world_to_map(sim.pose(), world_height_m).heading_rad;
       c.heading_deg = heading_map * 180.0 / kPiValue;
-      c.speed_mm_s = speed_before_mm_s;
+      c.speed_mm_s = speed_mm_s;
       const double to_touched = std::atan2(c.touched.y - c.at.y, c.touched.x - c.at.x);
       c.bearing_deg = -wrap_angle(to_touched - heading_map) * 180.0 / kPiValue;
       const int tx = std::min(static_cast<int>(c.touched.x / res), world.width - 1);
@@ -152,8 +154,10 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
         c.was_obstacle = ever_obstacle[static_cast<std::size_t>(ty) * world.width + tx] != 0;
       }
       c.plan_crossed = plan_crosses_obstacle(firmware->navigator().planner(), world);
-      report.contacts.push_back(c);
-    }
+      return c;
+    };
+    if (sim.contacts() > contacts_before && report.contacts.size() < 8)
+      report.contacts.push_back(describe(speed_before_mm_s));
     (void)drain_robot_sim(sim, robot_end);
     if (faults) faulty.pump();
     standing.push_back(std::fabs(sim.speed_mm_s()) < 1.0 && std::fabs(sim.turn_rate_deg_s()) < 0.5 ? 1 : 0);
@@ -168,6 +172,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
     if (clearance < report.min_clearance_m) {
       report.min_clearance_m = clearance;
       report.closest_at = here;
+      report.closest = describe(sim.speed_mm_s());
     }
     if (sim_us % kTickPeriodUs != 0) continue;
 

@@ -75,6 +75,7 @@ struct ExperimentReport {
   std::uint32_t collisions = 0;         // contacts in the simulator
   std::vector<ContactReport> contacts;  // the first few, in order (at most 8)
   double min_clearance_m = 0.0;         // robot edge to the nearest wall
+  ContactReport closest{};              // the moment of min_clearance_m, described like a contact
   std::uint32_t overruns = 0;           // ticks that finished after their deadline (real time)
   double tick_us_median = 0.0;
   double tick_us_max = 0.0;
