@@ -10,6 +10,7 @@ add_executable(safepath_tests
   core/plan/test_planner_properties.cpp
   core/plan/test_movingai.cpp
   core/plan/test_online.cpp
+  core/plan/test_unknown_cost.cpp
   port_posix/test_grid_map.cpp
   port_posix/test_exploration.cpp
   hal/test_p2os_packet.cpp

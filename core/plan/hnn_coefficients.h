@@ -1,6 +1,7 @@
 // What the three potential layouts (hnn_field.h, hnn_field_fixed.h,
 // hnn_field_paged.h) share: the per-cell coefficient (m/A) ws by squared
-// obstacle distance, the size of its table and the slot a distance reads,
+// obstacle distance and by whether the robot has proven the cell (ku), the
+// size of its table and the slot a cell reads,
 // the relative rise a converging sweep tracks, and the operations the
 // planner needs of a field (checked at compile time by Planner).
 #pragma once
@@ -12,12 +13,15 @@
 #include <utility>
 
 #include "core/plan/ext_float.h"
+#include "core/plan/grid.h"
 #include "core/plan/hnn_params.h"
 
 namespace safepath {
 
 // log2 of a cell's coefficient (m/A) ws_i, by its squared distance sq to
-// the nearest obstacle: ws_i = b^(ks/d_i) for 0 < d_i < Dsafe, else 1.
+// the nearest obstacle: ws_i = b^(ks/d_i) for 0 < d_i < Dsafe, else 1; in
+// a cell the robot has not proven, (1 + ku) times that (the coefficient to
+// the power 1 + ku, still in (0, m/A]).
 class CoefficientRule {
  public:
   // Parameters must already be valid (check_params).
@@ -25,13 +29,15 @@ class CoefficientRule {
       : log2_b_(std::log2(params.decay())),
         log2_m_over_a_(std::log2(params.m / params.A)),
         ks_(params.ks),
-        dsafe_cells_(params.dsafe_cells) {}
+        dsafe_cells_(params.dsafe_cells),
+        unknown_scale_(1.0 + params.ku) {}
 
   double log2_b() const { return log2_b_; }
-  double log2_coefficient(std::size_t sq) const {
+  double log2_coefficient(std::size_t sq, bool proven = true) const {
     const double d = std::sqrt(static_cast<double>(sq));
     const bool near = d > 0.0 && d < dsafe_cells_;
-    return log2_m_over_a_ + (near ? (ks_ / d) * log2_b_ : 0.0);
+    const double known = log2_m_over_a_ + (near ? (ks_ / d) * log2_b_ : 0.0);
+    return proven ? known : known * unknown_scale_;
   }
 
  private:
@@ -39,20 +45,39 @@ class CoefficientRule {
   double log2_m_over_a_;
   double ks_;
   double dsafe_cells_;
+  double unknown_scale_;
 };
 
-// Entries of a coefficient table: every squared distance below the largest
-// Dsafe, and with byte distances (compact planners) every byte value, so
-// that coefficient_slot's clamp compiles away there.
+// Compact layouts (microcontrollers) tabulate the known coefficients only
+// (ku must be 0 there): every squared distance below the largest Dsafe,
+// and with byte distances every byte value, so that the clamp compiles away.
 constexpr std::size_t coefficient_count(int max_safe_distance_cells, bool cover_byte) {
   const std::size_t safety = static_cast<std::size_t>(max_safe_distance_cells) * max_safe_distance_cells + 1;
   return cover_byte && safety < 256 ? 256 : safety;
 }
-
-// The entry a squared distance reads: beyond the table, the last (ws = 1).
+// The entry a squared distance reads there: beyond the table, the last (ws = 1).
 template <std::size_t Count, typename DistSq>
 std::size_t coefficient_slot(DistSq sq) {
   return sq < Count ? static_cast<std::size_t>(sq) : Count - 1;
+}
+
+// The fast layout's table has two halves of this many entries, the cells not
+// proven first, then the proven ones: every squared distance up to the
+// largest Dsafe's, the last entry standing for all beyond (ws = 1).
+constexpr std::size_t coefficient_half(int max_safe_distance_cells) {
+  return static_cast<std::size_t>(max_safe_distance_cells) * max_safe_distance_cells + 1;
+}
+constexpr std::size_t coefficient_halves_count(int max_safe_distance_cells) {
+  return 2 * coefficient_half(max_safe_distance_cells);
+}
+
+// The entry a cell reads, by its squared distance and its flags: the
+// distance clamped to the half, in the proven half when the flags say so.
+template <std::size_t Half, typename DistSq>
+std::size_t coefficient_slot(DistSq sq, std::uint8_t cell_flags) {
+  const std::size_t distance = sq < Half ? static_cast<std::size_t>(sq) : Half - 1;
+  const std::size_t proven = static_cast<std::size_t>((cell_flags & cell_flag::kProven) != 0);
+  return distance + proven * Half;
 }
 
 // Relative rise of one cell, (new - old) / old, from mantissa and binary
@@ -87,8 +112,8 @@ struct is_potential_field<
         decltype(std::declval<Field&>().set_params(std::declval<const HnnParams&>())),
         decltype(std::declval<Field&>().clear()), decltype(std::declval<Field&>().reset(std::size_t{}, std::size_t{})),
         decltype(std::declval<Field&>().map_changed(std::int32_t{}, std::int32_t{}, std::int32_t{}, std::int32_t{})),
-        decltype(Field::kExponentRangeBits), SweepResult<Field, DistSq, true>, SweepResult<Field, DistSq, false>,
-        PotentialResult<Field>, ContributionResult<Field>>>
+        decltype(Field::kExponentRangeBits), decltype(Field::kUnknownCost), SweepResult<Field, DistSq, true>,
+        SweepResult<Field, DistSq, false>, PotentialResult<Field>, ContributionResult<Field>>>
     : std::integral_constant<bool, std::is_same<SweepResult<Field, DistSq, true>, float>::value &&
                                        std::is_same<SweepResult<Field, DistSq, false>, float>::value &&
                                        std::is_same<PotentialResult<Field>, ExtFloat>::value &&

@@ -34,8 +34,10 @@ class HnnField {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
-  // Safety coefficients are tabulated by squared obstacle distance.
-  static constexpr std::size_t kCoefficientCount = coefficient_count(MaxSafeDistanceCells, false);
+  // Coefficients are tabulated by squared obstacle distance, in two halves
+  // (cells not proven, proven: CoefficientRule).
+  static constexpr std::size_t kCoefficientHalf = coefficient_half(MaxSafeDistanceCells);
+  static constexpr std::size_t kCoefficientCount = coefficient_halves_count(MaxSafeDistanceCells);
 
   // Builds the per-distance coefficients (m/A) * ws and the diagonal weight.
   // Parameters must already be valid (check_params).
@@ -44,11 +46,14 @@ class HnnField {
     diagonal_weight_ = ExtFloat::from_log2(kDiagonalWeightExponent * rule.log2_b());
     build_row_lanes();
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
-    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq)
-      coefficient_[sq] = ExtFloat::from_log2(rule.log2_coefficient(sq));
+    for (std::size_t sq = 0; sq < kCoefficientHalf; ++sq) {
+      coefficient_[sq] = ExtFloat::from_log2(rule.log2_coefficient(sq, false));
+      coefficient_[kCoefficientHalf + sq] = ExtFloat::from_log2(rule.log2_coefficient(sq, true));
+    }
   }
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
+  static constexpr bool kUnknownCost = true;  // HnnParams::ku is honoured
   // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
   void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
   void clear() { reset(); }
@@ -81,7 +86,8 @@ class HnnField {
       // Three rows of four lanes: (x-1, x, x+1, x+2) above, level, below.
       // Per-lane exponent offsets and weight fraction bits carry w0; the
       // corner-cutting rule and unused lanes push the exponent to "zero".
-      const RowLanes& rows = row_lanes_[flags[i] >> cell_flag::kDiagonalShift];
+      const std::uint8_t cell_flags = flags[i];
+      const RowLanes& rows = row_lanes_[cell_flags >> cell_flag::kDiagonalShift];
       const std::size_t above = i - kStride - 1;
       const std::size_t level = i - 1;
       const std::size_t below = i + kStride - 1;
@@ -96,7 +102,7 @@ class HnnField {
           lanes::load(mantissa_ + level) * lanes::scaled_pow2_negative(top4 - e_level, no_fraction) +
           lanes::load(mantissa_ + below) * lanes::scaled_pow2_negative(top4 - e_below, rows.below_fraction);
       const float sum = lanes::horizontal_sum(terms);
-      const ExtFloat& coefficient = coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[i])];
+      const ExtFloat& coefficient = coefficient_[coefficient_slot<kCoefficientHalf>(dist_sq[i], cell_flags)];
       const ExtFloat updated = ext_normalise_positive(sum * coefficient.mantissa, top + coefficient.exponent);
       if (TrackRise) {
         const ExtFloat old{mantissa_[i], exponent_[i]};
@@ -156,7 +162,7 @@ class HnnField {
       const std::size_t j = target + static_cast<std::size_t>(static_cast<std::ptrdiff_t>(Shape::kOffset[k]));
       sum = ext_add(sum, contribution(j, k));
     }
-    const ExtFloat coefficient = coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[target])];
+    const ExtFloat coefficient = coefficient_[coefficient_slot<kCoefficientHalf>(dist_sq[target], flags[target])];
     const ExtFloat updated = ext_add(input_, ext_multiply(sum, coefficient));
     const ExtFloat old = potential(target);
     if (!ext_less(old, updated)) return 0.0f;

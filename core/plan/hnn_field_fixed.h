@@ -54,6 +54,8 @@ class FixedHnnField {
   }
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
+  // HnnParams::ku must be 0: no second coefficient half (firmware_config.h).
+  static constexpr bool kUnknownCost = false;
   // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
   void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
   void clear() { reset(); }

@@ -65,6 +65,8 @@ class PagedHnnField {
   // orders below the target (check_params bounds the decay over a
   // whole-grid path by it), 5462 pages from page 0.
   static constexpr double kExponentRangeBits = static_cast<double>(1 << 20);
+  // HnnParams::ku must be 0: no second coefficient half (firmware_config.h).
+  static constexpr bool kUnknownCost = false;
 
   PagedHnnField() { clear(); }
 

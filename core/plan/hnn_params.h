@@ -23,10 +23,44 @@ struct HnnParams {
   double ks = 5.0;                  // safety strength (extra steps per cell ~ ks / d_i)
   double dsafe_cells = 5.0;         // safety acts on cells closer than this to an obstacle
   double robot_radius_cells = 0.0;  // cells closer than this to an obstacle are blocked
+  // Unknown-space strength: a cell the robot has not proven (Planner::
+  // set_proven, its trail) costs about (1 + ku) times as much as a proven
+  // one: its coefficient (m/A) ws is raised to the power 1 + ku, so a way
+  // through known space beats one up to about (1 + ku) times shorter
+  // through space never driven. Every coefficient stays in (0, m/A], so the
+  // no-local-maxima argument is unchanged. 0: the paper's network.
+  double ku = 0.0;
 
   // b = 2md/A, the decay per orthogonal step of the potential (< 1 required).
   double decay() const { return 2.0 * m * kHalfNeighbourCount / A; }
 };
+
+// The C-space radius (cells, centre to centre: the planner blocks a cell
+// whose squared distance d^2 to the nearest obstacle cell is below
+// ceil(r^2)) that keeps the centre of every free cell at least
+// `clearance_cells` from the nearest point of every obstacle cell's square,
+// whatever the cell size. An obstacle cell is only known to hold some
+// surface somewhere in its square, so its nearest point is what counts:
+// a radius of 3 cells leaves the centre 2.5 cells from a wall's face. At
+// 0.1 m cells and 0.30 m (0.25 m robot + 50 mm) this is sqrt(13.5): cells
+// up to (3, 2) away are blocked, (4, 0) and (3, 3) are free. Bounded by 64
+// cells (beyond any planner's capacity; set_params refuses it).
+inline double surface_clearance_radius_cells(double clearance_cells) {
+  if (!(clearance_cells > 0.0)) return 0.0;
+  const double bounded = clearance_cells < 64.0 ? clearance_cells : 64.0;
+  const int reach = static_cast<int>(std::ceil(bounded)) + 1;
+  long bound = 1;  // the smallest squared distance that is free
+  for (int a = 0; a <= reach; ++a) {
+    for (int b = 0; b <= a; ++b) {
+      const double gap_a = a > 0 ? a - 0.5 : 0.0;
+      const double gap_b = b > 0 ? b - 0.5 : 0.0;
+      if (gap_a * gap_a + gap_b * gap_b >= bounded * bounded) continue;
+      const long d2 = static_cast<long>(a) * a + static_cast<long>(b) * b;
+      if (d2 + 1 > bound) bound = d2 + 1;
+    }
+  }
+  return std::sqrt(static_cast<double>(bound) - 0.5);
+}
 
 enum class ParamCheck : unsigned char {
   ok,
@@ -37,6 +71,8 @@ enum class ParamCheck : unsigned char {
   i_not_positive,         // I > 0
   ks_negative,            // ks >= 0
   dsafe_negative,         // Dsafe >= 0
+  ku_negative,            // ku >= 0
+  ku_unsupported,         // ku > 0 on a compact planner, which has the paper's weights only
   dsafe_above_capacity,   // Dsafe larger than the planner was compiled for
   radius_negative,        // robot radius >= 0
   radius_above_capacity,  // robot radius beyond the distances this planner build stores
@@ -64,6 +100,10 @@ constexpr const char* to_message(ParamCheck check) {
       return "ks must be 0 or greater";
     case ParamCheck::dsafe_negative:
       return "Dsafe must be 0 or greater";
+    case ParamCheck::ku_negative:
+      return "ku must be 0 or greater";
+    case ParamCheck::ku_unsupported:
+      return "compact planners (microcontrollers) have the paper's weights only: ku must be 0";
     case ParamCheck::dsafe_above_capacity:
       return "Dsafe is larger than this planner build supports (see kMaxSafeDistanceCells)";
     case ParamCheck::radius_negative:
@@ -90,7 +130,7 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
                                double max_radius_cells = HUGE_VAL,
                                double exponent_range_bits = kDefaultExponentRangeBits) {
   if (!std::isfinite(p.A) || !std::isfinite(p.m) || !std::isfinite(p.I) || !std::isfinite(p.ks) ||
-      !std::isfinite(p.dsafe_cells) || !std::isfinite(p.robot_radius_cells)) {
+      !std::isfinite(p.dsafe_cells) || !std::isfinite(p.robot_radius_cells) || !std::isfinite(p.ku)) {
     return ParamCheck::not_finite;
   }
   if (!(p.m > 0.0)) return ParamCheck::m_not_positive;
@@ -99,12 +139,14 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
   if (!(p.I > 0.0)) return ParamCheck::i_not_positive;
   if (!(p.ks >= 0.0)) return ParamCheck::ks_negative;
   if (!(p.dsafe_cells >= 0.0)) return ParamCheck::dsafe_negative;
+  if (!(p.ku >= 0.0)) return ParamCheck::ku_negative;
   if (p.dsafe_cells > max_dsafe_cells) return ParamCheck::dsafe_above_capacity;
   if (!(p.robot_radius_cells >= 0.0)) return ParamCheck::radius_negative;
   if (p.robot_radius_cells > max_radius_cells) return ParamCheck::radius_above_capacity;
   // Worst step: log2(A/m) + the diagonal weight + the largest safety
-  // penalty (d_i = 1), in bits.
-  const double step_bits = std::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks) * -std::log2(p.decay());
+  // penalty (d_i = 1), in bits, all of it (1 + ku) times in unknown space.
+  const double step_bits =
+      (std::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks) * -std::log2(p.decay())) * (1.0 + p.ku);
   if (!(step_bits < max_bits_per_step(cell_count, exponent_range_bits))) return ParamCheck::decay_too_steep;
   const double input_bits = std::fabs(std::log2(p.I / p.A));
   if (!(input_bits < 0.5 * exponent_range_bits)) return ParamCheck::decay_too_steep;

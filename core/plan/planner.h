@@ -138,9 +138,11 @@ class Planner {
   // Invalid parameters are refused (the previous ones stay) and plan()
   // returns bad_params until valid ones are set.
   ParamCheck set_params(const HnnParams& params) {
-    const ParamCheck check =
+    ParamCheck check =
         check_params(params, static_cast<double>(MaxSafeDistanceCells), static_cast<double>(Shape::kCells),
                      max_radius_cells(), Storage::Field::kExponentRangeBits);
+    if (check == ParamCheck::ok && !Storage::Field::kUnknownCost && params.ku != 0.0)
+      check = ParamCheck::ku_unsupported;
     params_valid_ = check == ParamCheck::ok;
     if (!params_valid_) return check;
     const bool radius_changed = params.robot_radius_cells != params_.robot_radius_cells;

@@ -16,6 +16,8 @@ bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& par
     target = &params.ks;
   else if (option == "--dsafe")
     target = &params.dsafe_cells;
+  else if (option == "--ku")
+    target = &params.ku;
   else if (option == "--robot-radius")
     target = &params.robot_radius_cells;
   else if (option == "--pgm-threshold")
@@ -66,6 +68,9 @@ const char* hnn_options_help() {
          "  --I i              external input at the goal (default 1)\n"
          "  --ks k             safety strength, extra cost ~ ks/d per cell near walls (default 5; 0 = shortest path)\n"
          "  --dsafe d          safety acts within d cells of an obstacle (default 5)\n"
+         "  --ku u             unknown-space strength: a cell the robot has not driven through\n"
+         "                     costs about (1 + u) times as much (default 1 where a robot drives:\n"
+         "                     demo, run; 0 for plan, bench and explore, which have no trail)\n"
          "  --robot-radius r   block cells closer than r cells to an obstacle (default 0)\n"
          "  --pgm-threshold t  PGM pixels darker than t*maxval are obstacles (default 0.5)\n";
 }

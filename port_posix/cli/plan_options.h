@@ -28,7 +28,7 @@ std::string missing_query_part(const MapQuery& query);
 // part, reported as `safepath COMMAND: ...`), else -1 to go on.
 int query_options_outcome(const Arguments& args, const MapQuery& query, const char* command);
 
-// Consumes one HNN or map option if `option` is one (--A --m --I --ks --dsafe
+// Consumes one HNN or map option if `option` is one (--A --m --I --ks --dsafe --ku
 // --robot-radius --pgm-threshold); true when it was.
 bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& params, MapLoadOptions& map_options);
 const char* hnn_options_help();

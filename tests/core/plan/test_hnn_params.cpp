@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -54,6 +55,10 @@ TEST_CASE("Each parameter rule names the rule that failed", "[core][params]") {
   CHECK(with([](HnnParams& p) { p.dsafe_cells = 33; }) == ParamCheck::dsafe_above_capacity);
   CHECK(with([](HnnParams& p) { p.robot_radius_cells = -1; }) == ParamCheck::radius_negative);
   CHECK(with([](HnnParams& p) { p.A = std::nan(""); }) == ParamCheck::not_finite);
+  CHECK(with([](HnnParams& p) { p.ku = -0.5; }) == ParamCheck::ku_negative);
+  CHECK(with([](HnnParams& p) { p.ku = HUGE_VAL; }) == ParamCheck::not_finite);
+  CHECK(with([](HnnParams& p) { p.ku = 3.0; }) == ParamCheck::ok);
+  CHECK(with([](HnnParams& p) { p.ku = 1e9; }) == ParamCheck::decay_too_steep);
   CHECK(with([](HnnParams& p) { p.ks = 1e9; }) == ParamCheck::decay_too_steep);
 }
 
@@ -77,4 +82,36 @@ TEST_CASE("A planner refuses bad parameters and reports bad_params until fixed",
   CHECK(planner.plan(Cell{0, 0}, Cell{9, 9}, SweepBudget{}) == PlanStatus::bad_params);
   CHECK(planner.set_params(HnnParams{}) == ParamCheck::ok);
   CHECK(planner.plan(Cell{0, 0}, Cell{9, 9}, SweepBudget{}) == PlanStatus::ok);
+}
+
+// The C-space radius for a clearance to obstacle surfaces: every cell the
+// planner leaves free (d^2 >= ceil(r^2)) has its centre at least the
+// clearance from the nearest point of every obstacle cell's square, and
+// the bound is the tightest such (one squared distance less would let a
+// closer cell through).
+TEST_CASE("surface_clearance_radius_cells keeps every free centre the clearance from every obstacle square",
+          "[core][params]") {
+  const auto gap = [](int a, int b) {
+    const double ga = a > 0 ? a - 0.5 : 0.0, gb = b > 0 ? b - 0.5 : 0.0;
+    return std::sqrt(ga * ga + gb * gb);
+  };
+  CHECK(surface_clearance_radius_cells(0.0) == 0.0);
+  CHECK(surface_clearance_radius_cells(3.0) == Approx(std::sqrt(13.5)));  // 0.30 m at 0.1 m cells
+  for (double clearance = 0.1; clearance < 12.0; clearance += 0.137) {
+    const double r = surface_clearance_radius_cells(clearance);
+    const long free_from = static_cast<long>(std::ceil(r * r));
+    INFO("clearance " << clearance << " radius " << r);
+    long closest_blocked = -1;
+    for (int a = 0; a <= 16; ++a) {
+      for (int b = 0; b <= a; ++b) {
+        const long d2 = static_cast<long>(a) * a + static_cast<long>(b) * b;
+        if (d2 >= free_from) {
+          CHECK(gap(a, b) >= clearance - 1e-12);
+        } else if (gap(a, b) < clearance) {
+          closest_blocked = std::max(closest_blocked, d2);
+        }
+      }
+    }
+    CHECK(closest_blocked == free_from - 1);  // the tightest bound
+  }
 }
