@@ -1,6 +1,7 @@
 # The POSIX port: map files, outputs, baselines and the `safepath` CLI.
-# The office world is compiled in (worlds/bundled_world.h); configure_file
-# re-runs when office.map changes.
+# The office world is compiled in (worlds/bundled_world.h); the build
+# re-configures when office.map changes (file(READ) alone would not).
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worlds/office.map)
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/office.map SAFEPATH_OFFICE_MAP_TEXT)
 configure_file(worlds/bundled_world.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/bundled_world.cpp @ONLY)
 add_library(safepath_posix STATIC

@@ -37,6 +37,19 @@ using FirmwareLoopFor = app::FirmwareLoop<FirmwareNavigatorFor<Memory>, Firmware
 using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;
 using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 
+// The navigator's settings on the microcontrollers: the defaults, but the
+// paper's network (ku = 0), which the compact planners are limited to: a
+// second coefficient half read by each cell's proven bit cost the M4F's
+// first plan on an unknown office 2.49 M instructions with ku = 1 (the
+// potential decays twice as fast, so twice the page seams) and 2.14 M
+// with ku = 0, over the 2 M budget (README, "The way back"). The host
+// keeps ku = 1.
+inline NavigatorConfig firmware_navigator_config() {
+  NavigatorConfig config;
+  config.hnn.ku = 0.0;
+  return config;
+}
+
 // The paper's S: the robot starts at cell (5, 5), facing +x.
 inline GridPose firmware_origin(const NavigatorConfig& config) {
   return GridPose{5.5 * config.resolution_m, 5.5 * config.resolution_m, 0.0};

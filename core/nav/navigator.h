@@ -47,7 +47,16 @@ struct NavigatorConfig {
   double lookahead_cells = 4.0;       // the follower aims this far along the path
   double beam_flank_rad = 0.26;       // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
   double clearance_margin_mm = 50.0;  // added to the robot radius for C-space
-  double free_growth_mm = 150.0;      // a disc's free distance grows at most this per reading
+  // C-space to the nearest point of each obstacle cell's square (the map
+  // knows only that a surface lies somewhere in it) instead of to its
+  // centre: the robot's centre keeps radius + margin from every surface
+  // the map holds, whatever the cell size (surface_clearance_radius_cells).
+  // Safer (no contact in the campaign with a 50 mm guard margin, 2 of 540
+  // runs with the default 35 mm), but at 0.1 m cells a passage loses
+  // a cell each side, and phantoms close 1 m doors more often (README,
+  // "The closed-loop campaign").
+  bool margin_to_surface = false;
+  double free_growth_mm = 150.0;  // a disc's free distance grows at most this per reading
   // No path: turn in place this long to let the sonars re-examine the
   // surroundings (sonar artefacts fade as rays pass through them) before
   // giving up. Durations are measured from the ticks' times (now_us), so
@@ -57,6 +66,15 @@ struct NavigatorConfig {
   // that counts as no path (longer than the guard's 4 s echo memory, so one
   // spurious echo only pauses the robot).
   std::uint32_t held_patience_us = 6000000;
+  // A search that failed is over only once the robot has driven this far
+  // on a usable path: a path that comes and goes as the sonar re-maps one
+  // cell (turning towards it, the robot loses it, turns back and finds it
+  // again) would otherwise restart the patience forever.
+  double progress_m = 0.3;
+  // Driving less than progress_m for this long on a usable path (turning
+  // in place that never lines up, a guard that lets it creep) counts as no
+  // path too, so no failure goes on without an end.
+  std::uint32_t stall_patience_us = 30000000;
   std::int16_t search_turn_deg_s = 30;
   // Half-way through that search, forget what was mapped within this radius
   // (sonar artefacts can box the robot in); turning in place re-maps it
@@ -70,13 +88,22 @@ struct NavigatorConfig {
   FollowerConfig follower{};
   ProximityGuardConfig guard{};
   SonarHealthConfig sonar_health{};
-  HnnParams hnn{};  // robot_radius_cells is set from robot_radius_mm
+  // robot_radius_cells is set from robot_radius_mm. ku = 1: a cell the
+  // robot's centre has not been through counts about double, so the way
+  // back keeps to the way it came unless a way through space never driven
+  // is about half as long (README, "The way back").
+  HnnParams hnn = robot_hnn_params();
   // 2 sweeps per decision over the cells up to 4 BFS classes beyond the
   // robot's (planner.h, "Bounded sweeps": the full CDTGSIM's path whenever
   // that path does not leave the robot's classes; cheaper as the robot
   // nears the goal).
   SweepBudget budget = bounded_budget();
 
+  static HnnParams robot_hnn_params() {
+    HnnParams p;
+    p.ku = 1.0;
+    return p;
+  }
   static SweepBudget bounded_budget() {
     SweepBudget b;
     b.classes_beyond_start = 4;
@@ -122,7 +149,11 @@ class Navigator {
 
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
-    config_.hnn.robot_radius_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
+    // C-space in metres: the centre of every free cell keeps radius +
+    // margin from the nearest point of every obstacle cell's square.
+    const double clearance_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
+    config_.hnn.robot_radius_cells =
+        config.margin_to_surface ? surface_clearance_radius_cells(clearance_cells) : clearance_cells;
     himm_ = HimmGrid<W, H>(config.himm);
     sonar_health_.configure(config.sonar_health);
     guard_.configure(config.guard, config.robot_radius_mm);
@@ -152,6 +183,9 @@ class Navigator {
     state_ = NavigatorState::navigating;
     failed_us_ = 0;
     held_us_ = 0;
+    stalled_us_ = 0;
+    progress_x_m_ = pose_.x_m;
+    progress_y_m_ = pose_.y_m;
     forget_level_ = 0;
     forgot_whole_map_ = false;
   }
@@ -318,7 +352,17 @@ class Navigator {
     // as an echo the map has not confirmed): search as if there were no
     // path, for one full patience, so a robot that cannot move ends in a
     // clear state (no_path) instead of standing forever.
-    if (!usable || held_us_ >= config_.held_patience_us) {
+    // Progress: the robot has driven progress_m since the last mark.
+    const double progress_x = pose_.x_m - progress_x_m_, progress_y = pose_.y_m - progress_y_m_;
+    if (progress_x * progress_x + progress_y * progress_y >= config_.progress_m * config_.progress_m) {
+      progress_x_m_ = pose_.x_m;
+      progress_y_m_ = pose_.y_m;
+      stalled_us_ = 0;
+      failed_us_ = 0;  // a search that failed is over
+    } else {
+      stalled_us_ = saturating_add(stalled_us_, elapsed_us);
+    }
+    if (!usable || held_us_ >= config_.held_patience_us || stalled_us_ >= config_.stall_patience_us) {
       const std::uint32_t failed_before_us = failed_us_;
       failed_us_ = saturating_add(failed_us_, elapsed_us);
       const std::uint32_t half_us = config_.no_path_patience_us / 2;
@@ -338,6 +382,7 @@ class Navigator {
       }
       if (failed_us_ >= config_.no_path_patience_us) {
         held_us_ = 0;
+        stalled_us_ = 0;
         if (forgot_whole_map_) {
           state_ = NavigatorState::no_path;
         } else {
@@ -349,7 +394,6 @@ class Navigator {
       }
       return;
     }
-    failed_us_ = 0;
     const auto& path = planner_.path();
     std::size_t ahead = static_cast<std::size_t>(config_.lookahead_cells);
     if (ahead > path.size() - 1) ahead = path.size() - 1;
@@ -455,8 +499,11 @@ class Navigator {
   static std::uint32_t saturating_add(std::uint32_t a, std::uint32_t b) {
     return b > kMaxElapsedUs - a ? kMaxElapsedUs : a + b;
   }
-  std::uint32_t failed_us_ = 0;  // how long the search for a path has failed
-  std::uint32_t held_us_ = 0;    // how long the guard has stopped the robot on its path
+  std::uint32_t failed_us_ = 0;   // how long the search for a path has failed
+  std::uint32_t held_us_ = 0;     // how long the guard has stopped the robot on its path
+  std::uint32_t stalled_us_ = 0;  // how long since the robot last drove progress_m
+  double progress_x_m_ = 0.0;     // where it was then
+  double progress_y_m_ = 0.0;
   // Forgetting rounds for this goal: each doubles the radius.
   static constexpr int kMaxForgetLevel = 24;
   int forget_level_ = 0;

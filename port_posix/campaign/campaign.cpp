@@ -16,7 +16,11 @@
 namespace safepath::posix {
 namespace {
 
-constexpr double kPairClearanceCells = 4.0;    // 0.4 m at 0.1 m cells
+// Starts, goals and a way between them in space at least 0.9 m wide (a
+// centre 0.45 m from walls, at 0.1 m cells): the doors the product is
+// specified for; narrower slots (a 0.8 m gap between a desk and a wall)
+// are closed to the robot's 50 mm margin, which the campaign judges.
+constexpr double kPairClearanceCells = 4.5;
 constexpr double kPairSeparationCells = 50.0;  // 5 m
 
 using PairPlanner = Planner<128, 128>;

@@ -31,6 +31,8 @@ void print_demo_help(std::FILE* out) {
                "  --goal X,Y         goal cell G (default 88,78)\n"
                "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as possible)\n"
                "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"
+               "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
+               "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
                "  --himm-threshold T HIMM certainty from which a cell is an obstacle (default 8)\n"
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"
@@ -78,6 +80,8 @@ int run_demo_command(int argc, char** argv) {
       if (!parse_double(value, options.resolution_m) || options.resolution_m < 0.02 || options.resolution_m > 1.0) {
         args.fail("--resolution needs metres per cell from 0.02 to 1");
       }
+    } else if (option == "--margin-to-surface") {
+      options.navigator.margin_to_surface = true;
     } else if (option == "--margin-mm") {
       if (!args.value_of(option, value)) break;
       if (!parse_double(value, options.navigator.clearance_margin_mm) || options.navigator.clearance_margin_mm < 0 ||

@@ -34,6 +34,8 @@ void print_eval_help(std::FILE* out) {
                "                     the fixed suite): a holdout for independent checks\n"
                "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
                "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"
+               "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
+               "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
                "  --jobs N           runs in parallel (default: the number of cores)\n"
                "  --json             one JSON object: every run and the summary\n"
                "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"
@@ -94,6 +96,8 @@ int run_eval_command(int argc, char** argv) {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 64) args.fail("--jobs needs 1 to 64");
       options.jobs = static_cast<unsigned>(n);
+    } else if (option == "--margin-to-surface") {
+      options.experiment.navigator.margin_to_surface = true;
     } else if (option == "--margin-mm") {
       double margin = 0;
       if (!args.value_of(option, value)) break;

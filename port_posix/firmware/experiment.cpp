@@ -107,6 +107,7 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
   std::vector<double> tick_us;
   std::vector<std::uint8_t> ever_obstacle(static_cast<std::size_t>(world.width) * world.height, 0);
   report.min_clearance_m = sim.clearance_m();
+  bool have_closest = false;  // report.closest is described at the first step at least
   std::uint64_t next_snapshot_us = 0;
   auto map_point = [&](const TruePose& p) {
     const GridPose m = world_to_map(p, world_height_m);
@@ -169,7 +170,8 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       report.trajectory.push_back(here);
     }
     const double clearance = sim.clearance_m();
-    if (clearance < report.min_clearance_m) {
+    if (clearance < report.min_clearance_m || !have_closest) {
+      have_closest = true;
       report.min_clearance_m = clearance;
       report.closest_at = here;
       report.closest = describe(sim.speed_mm_s());

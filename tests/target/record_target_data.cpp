@@ -138,7 +138,7 @@ std::string planner_cases() {
 template <PlannerMemory Memory>
 std::string recorded_run() {
   const auto office = posix::load_map_file(SAFEPATH_WORLDS_DIR "/office.map", posix::MapLoadOptions{});
-  const NavigatorConfig config{};
+  const NavigatorConfig config = firmware::firmware_navigator_config();
   const double res = config.resolution_m;
   const Cell start{5, 5}, goal{88, 78};
   posix::SimConfig sim_config;

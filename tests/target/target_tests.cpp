@@ -191,7 +191,7 @@ firmware::FirmwareLoop g_firmware(g_robot);
 std::uint32_t g_tick_instructions[kTickCount];
 
 void check_firmware_ticks() {
-  const NavigatorConfig config{};
+  const NavigatorConfig config = firmware::firmware_navigator_config();
   if (g_firmware.configure(config) != ParamCheck::ok) fail("tick", "configuration", 0);
   g_firmware.start(0, firmware::firmware_origin(config));
   g_firmware.set_goal(golden::kRunGoal);

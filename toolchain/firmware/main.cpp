@@ -33,7 +33,7 @@ safepath::firmware::FirmwareLoop g_firmware(g_robot);
 
 extern "C" int app_main() {
   write_map_cells();
-  const safepath::NavigatorConfig config{};
+  const safepath::NavigatorConfig config = safepath::firmware::firmware_navigator_config();
   if (g_firmware.configure(config) != safepath::ParamCheck::ok) {
     safepath::board::semihost_write("safepath-firmware: invalid configuration\n");
     return 1;

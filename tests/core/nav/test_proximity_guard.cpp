@@ -56,8 +56,10 @@ TEST_CASE("Proximity guard: an echo ahead limits the speed to what can stop in t
 TEST_CASE("Proximity guard: a point beside the straight line matters only on an arc that bends towards it",
           "[core][guard]") {
   auto g = guard_with();
-  // 0.4 m ahead and 0.35 m to the robot's left (y down: left is -y when facing +x).
-  echo_at(g, 1.0, 1.0, 1.4, 0.65, 0);
+  // 0.4 m ahead and 0.08 m beyond the guard radius to the robot's left
+  // (y down: left is -y when facing +x).
+  const double guard_radius_m = (kRadiusMm + ProximityGuardConfig{}.guard_margin_mm) * 1e-3;
+  echo_at(g, 1.0, 1.0, 1.4, 1.0 - (guard_radius_m + 0.08), 0);
   const GridPose pose{1.0, 1.0, 0.0};
   const double horizon_m = ProximityGuardConfig{}.horizon_m;
   CHECK(g.free_travel_m(pose, 200.0, 0.0, 0) == Approx(horizon_m));
@@ -66,7 +68,7 @@ TEST_CASE("Proximity guard: a point beside the straight line matters only on an 
   // Turning right bends away.
   CHECK(g.free_travel_m(pose, 200.0, -40.0, 0) == Approx(horizon_m));
   // Nearer on the same side, the left arc must slow down; the straight line need not.
-  echo_at(g, 1.0, 1.0, 1.2, 0.7, 0);
+  echo_at(g, 1.0, 1.0, 1.2, 1.0 - (guard_radius_m + 0.03), 0);
   CHECK(g.speed_limit_mm_s(pose, 250.0, 40.0, 0) < 250.0);
   CHECK(g.speed_limit_mm_s(pose, 250.0, 0.0, 0) == Approx(250.0));
 }
