@@ -38,8 +38,9 @@ using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;
 using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 
 // The navigator's settings on the microcontrollers: the defaults, but the
-// paper's network (ku = 0), which the compact planners are limited to: a
-// second coefficient half read by each cell's proven bit cost the M4F's
+// paper's network (ku = 0): the firmware planner is built without the
+// unknown-space weights (Planner's UnknownCost), whose second coefficient
+// half read by each cell's proven bit cost the M4F's
 // first plan on an unknown office 2.49 M instructions with ku = 1 (the
 // potential decays twice as fast, so twice the page seams) and 2.14 M
 // with ku = 0, over the 2 M budget (README, "The way back"). The host

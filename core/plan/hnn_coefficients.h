@@ -80,6 +80,18 @@ std::size_t coefficient_slot(DistSq sq, std::uint8_t cell_flags) {
   return distance + proven * Half;
 }
 
+// A compact layout's entry: with UnknownCost the two halves' slot
+// (coefficient_halves_count entries), else the distance's (Count entries).
+template <bool UnknownCost, std::size_t Half, std::size_t Count, typename DistSq>
+std::size_t compact_coefficient_slot(DistSq sq, std::uint8_t cell_flags) {
+  if constexpr (UnknownCost) {
+    return coefficient_slot<Half>(sq, cell_flags);
+  } else {
+    (void)cell_flags;
+    return coefficient_slot<Count>(sq);
+  }
+}
+
 // Relative rise of one cell, (new - old) / old, from mantissa and binary
 // exponent (values normalised to one binade, so a gap of two or more is
 // more than a doubling): infinity when the cell rose from 0.

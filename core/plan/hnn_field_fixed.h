@@ -28,7 +28,10 @@
 
 namespace safepath {
 
-template <int W, int H, int MaxSafeDistanceCells>
+// UnknownCost: the unknown-space weights (HnnParams::ku) with a second
+// coefficient half read by each cell's proven bit; off in the firmware
+// images, whose tick budget it would pass (firmware_config.h).
+template <int W, int H, int MaxSafeDistanceCells, bool UnknownCost = false>
 class FixedHnnField {
  public:
   using Shape = GridShape<W, H>;
@@ -36,7 +39,9 @@ class FixedHnnField {
   // Safety coefficients by squared obstacle distance. With byte distances
   // (compact planners) the table covers every byte value, so the clamp in
   // coefficient_slot compiles away.
-  static constexpr std::size_t kCoefficientCount = coefficient_count(MaxSafeDistanceCells, true);
+  static constexpr std::size_t kCoefficientHalf = coefficient_half(MaxSafeDistanceCells);
+  static constexpr std::size_t kCoefficientCount =
+      UnknownCost ? coefficient_halves_count(MaxSafeDistanceCells) : coefficient_count(MaxSafeDistanceCells, true);
   static constexpr std::int32_t kZeroExponent = ExtFloat::kZeroExponent;
   static constexpr std::int32_t kZeroThreshold = ExtFloat::kZeroThreshold;
 
@@ -44,7 +49,12 @@ class FixedHnnField {
     const CoefficientRule rule(params);
     diagonal_ = from_log2(kDiagonalWeightExponent * rule.log2_b());
     input_ = from_log2(std::log2(params.I / params.A));
-    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) coefficient_[sq] = from_log2(rule.log2_coefficient(sq));
+    for (std::size_t slot = 0; slot < kCoefficientCount; ++slot) {
+      // With UnknownCost: the cells not proven, then the proven ones.
+      const bool second_half = UnknownCost && slot >= kCoefficientHalf;
+      const std::size_t sq = UnknownCost ? slot % kCoefficientHalf : slot;
+      coefficient_[slot] = from_log2(rule.log2_coefficient(sq, !UnknownCost || second_half));
+    }
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
       for (int k = 0; k < kDiagonalCount; ++k) {
         const bool legal = (mask & (1 << k)) != 0;
@@ -54,8 +64,7 @@ class FixedHnnField {
   }
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
-  // HnnParams::ku must be 0: no second coefficient half (firmware_config.h).
-  static constexpr bool kUnknownCost = false;
+  static constexpr bool kUnknownCost = UnknownCost;  // else HnnParams::ku must be 0
   // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
   void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
   void clear() { reset(); }
@@ -81,7 +90,7 @@ class FixedHnnField {
       const std::size_t i = order[q];
       const Fixed sum = weighted_sum(i, flags[i]);
       if (sum.mantissa == 0) continue;  // no neighbour reached yet
-      const Fixed updated = multiply_nonzero(sum, coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[i])]);
+      const Fixed updated = multiply_nonzero(sum, coefficient_[slot_of(dist_sq[i], flags[i])]);
       // Kept only when higher: truncation can make a recomputed value a
       // unit lower than the one stored, and the ascent argument wants
       // values that never fall.
@@ -103,6 +112,10 @@ class FixedHnnField {
   }
 
  private:
+  template <typename DistSqValue>
+  static std::size_t slot_of(DistSqValue sq, std::uint8_t cell_flags) {
+    return compact_coefficient_slot<UnknownCost, kCoefficientHalf, kCoefficientCount>(sq, cell_flags);
+  }
   struct Fixed {
     std::uint32_t mantissa;  // [2^15, 2^16), or 0 for zero
     std::int32_t exponent;
@@ -222,8 +235,7 @@ class FixedHnnField {
   template <typename DistSq>
   float update_target(std::size_t target, const std::uint8_t* flags, const DistSq* dist_sq) {
     const Fixed sum = weighted_sum(target, flags[target]);
-    const Fixed updated =
-        add(input_, multiply(sum, coefficient_[coefficient_slot<kCoefficientCount>(dist_sq[target])]));
+    const Fixed updated = add(input_, multiply(sum, coefficient_[slot_of(dist_sq[target], flags[target])]));
     const Fixed old{mantissa_[target], exponent_[target]};
     if (!stored_less(old, updated)) return 0.0f;
     store(target, updated);

@@ -53,20 +53,24 @@
 
 namespace safepath {
 
-template <int W, int H, int MaxSafeDistanceCells>
+// UnknownCost: the unknown-space weights (HnnParams::ku) with a second
+// coefficient half read by each cell's proven bit; off in the firmware
+// images, whose tick budget it would pass (firmware_config.h).
+template <int W, int H, int MaxSafeDistanceCells, bool UnknownCost = false>
 class PagedHnnField {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
-  static constexpr std::size_t kCoefficientCount = coefficient_count(MaxSafeDistanceCells, true);
+  static constexpr std::size_t kCoefficientHalf = coefficient_half(MaxSafeDistanceCells);
+  static constexpr std::size_t kCoefficientCount =
+      UnknownCost ? coefficient_halves_count(MaxSafeDistanceCells) : coefficient_count(MaxSafeDistanceCells, true);
   // Binary orders of x one page spans.
   static constexpr std::int32_t kPageBits = 192;
   // Pages are 14 bits (-8192 to 8191): x falls at most this many binary
   // orders below the target (check_params bounds the decay over a
   // whole-grid path by it), 5462 pages from page 0.
   static constexpr double kExponentRangeBits = static_cast<double>(1 << 20);
-  // HnnParams::ku must be 0: no second coefficient half (firmware_config.h).
-  static constexpr bool kUnknownCost = false;
+  static constexpr bool kUnknownCost = UnknownCost;  // else HnnParams::ku must be 0
 
   PagedHnnField() { clear(); }
 
@@ -78,12 +82,15 @@ class PagedHnnField {
     }
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
     offset_ = kTopExponent - 4 - input_.exponent;
-    for (std::size_t sq = 0; sq < kCoefficientCount; ++sq) {
-      const double log2_coefficient = rule.log2_coefficient(sq);
-      coefficient_exact_[sq] = ExtFloat::from_log2(log2_coefficient);
+    for (std::size_t slot = 0; slot < kCoefficientCount; ++slot) {
+      // With UnknownCost: the cells not proven, then the proven ones.
+      const bool second_half = UnknownCost && slot >= kCoefficientHalf;
+      const std::size_t sq = UnknownCost ? slot % kCoefficientHalf : slot;
+      const double log2_coefficient = rule.log2_coefficient(sq, !UnknownCost || second_half);
+      coefficient_exact_[slot] = ExtFloat::from_log2(log2_coefficient);
       // A smaller coefficient could take a fast result below float's normal
       // range; -1 sends such cells to the exact update.
-      coefficient_[sq] =
+      coefficient_[slot] =
           log2_coefficient >= kFastCoefficientLog2 ? static_cast<float>(std::exp2(log2_coefficient)) : -1.0f;
     }
   }
@@ -141,6 +148,10 @@ class PagedHnnField {
   }
 
  private:
+  template <typename DistSqValue>
+  static std::size_t slot_of(DistSqValue sq, std::uint8_t cell_flags) {
+    return compact_coefficient_slot<UnknownCost, kCoefficientHalf, kCoefficientCount>(sq, cell_flags);
+  }
   static constexpr int kDiagonalCount = 4;
   static constexpr int kDiagonalMaskCount = 16;
   // Flags with every diagonal legal: the four top bits (grid.h).
@@ -239,7 +250,7 @@ class PagedHnnField {
         const float* wd = weights[cell_flags >> cell_flag::kDiagonalShift];
         diagonal = (down[1] * wd[0] + up[1] * wd[1]) + (down[-1] * wd[2] + up[-1] * wd[3]);
       }
-      const float updated = (orthogonal + diagonal) * coefficients[coefficient_slot<kCoefficientCount>(dist_sq[i])];
+      const float updated = (orthogonal + diagonal) * coefficients[slot_of(dist_sq[i], cell_flags)];
       const std::uint32_t bits = bits_of(updated);
       // Zero (no neighbour reached), outside the page's range, or a
       // coefficient that needs the exact update (negative): one unsigned
@@ -307,7 +318,7 @@ class PagedHnnField {
       lowest = page < lowest ? page : lowest;
       highest = page > highest ? page : highest;
     }
-    const float coefficient = coefficient_[coefficient_slot<kCoefficientCount>(sq)];
+    const float coefficient = coefficient_[slot_of(sq, cell_flags)];
     if (highest - lowest > 1u || (bits_of(coefficient) >> 31) != 0) {
       return update_exact<TrackRise>(i, flags, sq, false, max_rise);
     }
@@ -399,7 +410,7 @@ class PagedHnnField {
   float update_exact(std::size_t i, const std::uint8_t* flags, DistSqValue sq, bool is_target, float max_rise) {
     std::int32_t reference = 0;
     const ExtFloat sum = neighbour_sum(i, flags[i], reference);
-    ExtFloat updated = ext_multiply(sum, coefficient_exact_[coefficient_slot<kCoefficientCount>(sq)]);
+    ExtFloat updated = ext_multiply(sum, coefficient_exact_[slot_of(sq, flags[i])]);
     if (is_target) updated = ext_add(input_, updated);
     const std::uint16_t old_code = page_[i];
     if (!updated.is_zero()) {

@@ -72,7 +72,7 @@ enum class ParamCheck : unsigned char {
   ks_negative,            // ks >= 0
   dsafe_negative,         // Dsafe >= 0
   ku_negative,            // ku >= 0
-  ku_unsupported,         // ku > 0 on a compact planner, which has the paper's weights only
+  ku_unsupported,         // ku > 0 on a compact planner built without UnknownCost (the firmware's)
   dsafe_above_capacity,   // Dsafe larger than the planner was compiled for
   radius_negative,        // robot radius >= 0
   radius_above_capacity,  // robot radius beyond the distances this planner build stores
@@ -103,7 +103,7 @@ constexpr const char* to_message(ParamCheck check) {
     case ParamCheck::ku_negative:
       return "ku must be 0 or greater";
     case ParamCheck::ku_unsupported:
-      return "compact planners (microcontrollers) have the paper's weights only: ku must be 0";
+      return "this compact planner (a microcontroller build) has the paper's weights only: ku must be 0";
     case ParamCheck::dsafe_above_capacity:
       return "Dsafe is larger than this planner build supports (see kMaxSafeDistanceCells)";
     case ParamCheck::radius_negative:

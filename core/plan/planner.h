@@ -89,7 +89,9 @@ struct SweepReport {
 //            instructions there.
 enum class PlannerMemory : unsigned char { fast, compact, compact_fpu };
 
-template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells>
+// UnknownCost: whether a compact layout has the unknown-space weights
+// (HnnParams::ku; the fast layout always has them).
+template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells, bool UnknownCost>
 struct PlannerStorage {
   using Field = HnnField<W, H, MaxSafeDistanceCells>;
   using DistSq = typename DistanceTransformTraits<W, H>::DistSq;
@@ -101,24 +103,27 @@ struct CompactDistances {
   static_assert(MaxSafeDistanceCells * MaxSafeDistanceCells < 255,
                 "compact planners saturate squared distances at 255: MaxSafeDistanceCells <= 15");
 };
-template <int W, int H, int MaxSafeDistanceCells>
-struct PlannerStorage<W, H, PlannerMemory::compact, MaxSafeDistanceCells>
+template <int W, int H, int MaxSafeDistanceCells, bool UnknownCost>
+struct PlannerStorage<W, H, PlannerMemory::compact, MaxSafeDistanceCells, UnknownCost>
     : CompactDistances<W, H, MaxSafeDistanceCells> {
-  using Field = FixedHnnField<W, H, MaxSafeDistanceCells>;
+  using Field = FixedHnnField<W, H, MaxSafeDistanceCells, UnknownCost>;
 };
-template <int W, int H, int MaxSafeDistanceCells>
-struct PlannerStorage<W, H, PlannerMemory::compact_fpu, MaxSafeDistanceCells>
+template <int W, int H, int MaxSafeDistanceCells, bool UnknownCost>
+struct PlannerStorage<W, H, PlannerMemory::compact_fpu, MaxSafeDistanceCells, UnknownCost>
     : CompactDistances<W, H, MaxSafeDistanceCells> {
-  using Field = PagedHnnField<W, H, MaxSafeDistanceCells>;
+  using Field = PagedHnnField<W, H, MaxSafeDistanceCells, UnknownCost>;
 };
 
+// UnknownCost (compact layouts): give them the unknown-space weights too,
+// at a few instructions per cell and sweep; the firmware images leave it
+// off (firmware_config.h).
 template <int W, int H, std::size_t MaxPathCells = static_cast<std::size_t>(W) * H, int MaxSafeDistanceCells = 32,
-          PlannerMemory Memory = PlannerMemory::fast>
+          PlannerMemory Memory = PlannerMemory::fast, bool UnknownCost = false>
 class Planner {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
-  using Storage = PlannerStorage<W, H, Memory, MaxSafeDistanceCells>;
+  using Storage = PlannerStorage<W, H, Memory, MaxSafeDistanceCells, UnknownCost>;
   using DistSq = typename Storage::DistSq;
   using Path = PathBuffer<Index, MaxPathCells>;
   static_assert(

@@ -2,8 +2,9 @@
 // cost about (1 + ku) times as much. The guarantees must hold as with the
 // paper's weights: no local maxima after 1 and 2 sweeps and at
 // convergence, a path exactly when one exists; with everything proven the
-// weights are the paper's, so ks = 0 still gives shortest paths. Only the
-// fast layout has the weights; the compact ones refuse ku > 0.
+// weights are the paper's, so ks = 0 still gives shortest paths. On every
+// layout: the compact ones have the weights when built with UnknownCost
+// (the firmware images are not, and refuse ku > 0).
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -25,6 +26,8 @@ constexpr int kSize = 48;
 using FastPlanner = Planner<kSize, kSize>;
 using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact>;
 using CompactFpuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu>;
+using CompactKuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact, true>;
+using CompactFpuKuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu, true>;
 
 posix::GridMap generated_map(std::uint32_t seed) {
   const int w = 20 + static_cast<int>(seed * 13 % (kSize - 19));
@@ -69,9 +72,9 @@ TEMPLATE_TEST_CASE("Unknown-space weights: compact planners refuse them and keep
   CHECK(planner->set_params(params) == ParamCheck::ok);
 }
 
-TEST_CASE("Unknown-space weights: no local maxima after 1, 2 sweeps and convergence, path iff reachable",
-          "[core][planner][unknown]") {
-  auto planner = std::make_unique<FastPlanner>();
+TEMPLATE_TEST_CASE("Unknown-space weights: no local maxima after 1, 2 sweeps and convergence, path iff reachable",
+                   "[core][planner][unknown]", FastPlanner, CompactKuPlanner, CompactFpuKuPlanner) {
+  auto planner = std::make_unique<TestType>();
   std::mt19937 rng(7);
   int with_path = 0;
   for (std::uint32_t seed = 1; seed <= 90; ++seed) {
@@ -107,10 +110,10 @@ TEST_CASE("Unknown-space weights: no local maxima after 1, 2 sweeps and converge
   CHECK(with_path > 150);
 }
 
-TEST_CASE("Unknown-space weights: with every cell proven, ks = 0 paths are the paper's shortest ones",
-          "[core][planner][unknown]") {
-  auto known = std::make_unique<FastPlanner>();
-  auto paper = std::make_unique<FastPlanner>();
+TEMPLATE_TEST_CASE("Unknown-space weights: with every cell proven, ks = 0 paths are the paper's shortest ones",
+                   "[core][planner][unknown]", FastPlanner, CompactKuPlanner, CompactFpuKuPlanner) {
+  auto known = std::make_unique<TestType>();
+  auto paper = std::make_unique<TestType>();
   HnnParams params;
   params.ks = 0.0;
   REQUIRE(paper->set_params(params) == ParamCheck::ok);
@@ -146,9 +149,9 @@ TEST_CASE("Unknown-space weights: with every cell proven, ks = 0 paths are the p
 // Two ways round a block: the southern one shorter, the northern one the
 // robot's trail. The trail wins when unknown space costs double, not when
 // it costs nothing or only a little more than the detour saves.
-TEST_CASE("Unknown-space weights: a way through proven cells beats a shorter one through unknown space",
-          "[core][planner][unknown]") {
-  auto planner = std::make_unique<FastPlanner>();
+TEMPLATE_TEST_CASE("Unknown-space weights: a way through proven cells beats a shorter one through unknown space",
+                   "[core][planner][unknown]", FastPlanner, CompactKuPlanner, CompactFpuKuPlanner) {
+  auto planner = std::make_unique<TestType>();
   const Cell start{3, 20}, goal{36, 20};
   const auto north_of_block = [&](double ku) {
     HnnParams params;
