@@ -48,11 +48,16 @@ class CoefficientRule {
   double unknown_scale_;
 };
 
-// Compact layouts (microcontrollers) tabulate the known coefficients only
-// (ku must be 0 there): every squared distance below the largest Dsafe,
-// and with byte distances every byte value, so that the clamp compiles away.
+// Entries for one kind of cell: every squared distance up to the largest
+// Dsafe's, the last entry standing for all beyond (ws = 1).
+constexpr std::size_t coefficient_half(int max_safe_distance_cells) {
+  return static_cast<std::size_t>(max_safe_distance_cells) * max_safe_distance_cells + 1;
+}
+// Compact layouts without the unknown-space weights tabulate the proven
+// coefficients only (ku must be 0 there), with byte distances every byte
+// value, so that the clamp compiles away.
 constexpr std::size_t coefficient_count(int max_safe_distance_cells, bool cover_byte) {
-  const std::size_t safety = static_cast<std::size_t>(max_safe_distance_cells) * max_safe_distance_cells + 1;
+  const std::size_t safety = coefficient_half(max_safe_distance_cells);
   return cover_byte && safety < 256 ? 256 : safety;
 }
 // The entry a squared distance reads there: beyond the table, the last (ws = 1).
@@ -61,12 +66,8 @@ std::size_t coefficient_slot(DistSq sq) {
   return sq < Count ? static_cast<std::size_t>(sq) : Count - 1;
 }
 
-// The fast layout's table has two halves of this many entries, the cells not
-// proven first, then the proven ones: every squared distance up to the
-// largest Dsafe's, the last entry standing for all beyond (ws = 1).
-constexpr std::size_t coefficient_half(int max_safe_distance_cells) {
-  return static_cast<std::size_t>(max_safe_distance_cells) * max_safe_distance_cells + 1;
-}
+// A table with the unknown-space weights has two halves of
+// coefficient_half entries, the cells not proven first, then the proven ones.
 constexpr std::size_t coefficient_halves_count(int max_safe_distance_cells) {
   return 2 * coefficient_half(max_safe_distance_cells);
 }
@@ -78,6 +79,18 @@ std::size_t coefficient_slot(DistSq sq, std::uint8_t cell_flags) {
   const std::size_t distance = sq < Half ? static_cast<std::size_t>(sq) : Half - 1;
   const std::size_t proven = static_cast<std::size_t>((cell_flags & cell_flag::kProven) != 0);
   return distance + proven * Half;
+}
+
+// log2 of the coefficient a table entry holds: with Halves the first Half
+// entries for cells not proven, then the proven ones (coefficient_slot
+// with flags reads them so); without, every entry a proven one.
+template <bool Halves, std::size_t Half>
+double log2_coefficient_at(const CoefficientRule& rule, std::size_t slot) {
+  if constexpr (Halves) {
+    return rule.log2_coefficient(slot % Half, slot >= Half);
+  } else {
+    return rule.log2_coefficient(slot, true);
+  }
 }
 
 // A compact layout's entry: with UnknownCost the two halves' slot

@@ -46,10 +46,8 @@ class HnnField {
     diagonal_weight_ = ExtFloat::from_log2(kDiagonalWeightExponent * rule.log2_b());
     build_row_lanes();
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
-    for (std::size_t sq = 0; sq < kCoefficientHalf; ++sq) {
-      coefficient_[sq] = ExtFloat::from_log2(rule.log2_coefficient(sq, false));
-      coefficient_[kCoefficientHalf + sq] = ExtFloat::from_log2(rule.log2_coefficient(sq, true));
-    }
+    for (std::size_t slot = 0; slot < kCoefficientCount; ++slot)
+      coefficient_[slot] = ExtFloat::from_log2(log2_coefficient_at<true, kCoefficientHalf>(rule, slot));
   }
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;

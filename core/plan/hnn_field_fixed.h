@@ -49,12 +49,8 @@ class FixedHnnField {
     const CoefficientRule rule(params);
     diagonal_ = from_log2(kDiagonalWeightExponent * rule.log2_b());
     input_ = from_log2(std::log2(params.I / params.A));
-    for (std::size_t slot = 0; slot < kCoefficientCount; ++slot) {
-      // With UnknownCost: the cells not proven, then the proven ones.
-      const bool second_half = UnknownCost && slot >= kCoefficientHalf;
-      const std::size_t sq = UnknownCost ? slot % kCoefficientHalf : slot;
-      coefficient_[slot] = from_log2(rule.log2_coefficient(sq, !UnknownCost || second_half));
-    }
+    for (std::size_t slot = 0; slot < kCoefficientCount; ++slot)
+      coefficient_[slot] = from_log2(log2_coefficient_at<UnknownCost, kCoefficientHalf>(rule, slot));
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
       for (int k = 0; k < kDiagonalCount; ++k) {
         const bool legal = (mask & (1 << k)) != 0;

@@ -83,10 +83,7 @@ class PagedHnnField {
     input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
     offset_ = kTopExponent - 4 - input_.exponent;
     for (std::size_t slot = 0; slot < kCoefficientCount; ++slot) {
-      // With UnknownCost: the cells not proven, then the proven ones.
-      const bool second_half = UnknownCost && slot >= kCoefficientHalf;
-      const std::size_t sq = UnknownCost ? slot % kCoefficientHalf : slot;
-      const double log2_coefficient = rule.log2_coefficient(sq, !UnknownCost || second_half);
+      const double log2_coefficient = log2_coefficient_at<UnknownCost, kCoefficientHalf>(rule, slot);
       coefficient_exact_[slot] = ExtFloat::from_log2(log2_coefficient);
       // A smaller coefficient could take a fast result below float's normal
       // range; -1 sends such cells to the exact update.
