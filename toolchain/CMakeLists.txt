@@ -4,7 +4,8 @@ set(SAFEPATH_NO_HEAP_OPTIONS "" CACHE INTERNAL "")
 
 # Startup, semihosting and the instruction counter, linked into every image
 # as objects (a static library would drop the unreferenced vector table).
-add_library(safepath_board OBJECT startup/startup.cpp startup/semihosting.cpp startup/instruction_counter.cpp)
+add_library(safepath_board OBJECT startup/startup.cpp startup/semihosting.cpp startup/systick_clock.cpp
+                                  startup/instruction_counter.cpp)
 target_include_directories(safepath_board PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(safepath_board PRIVATE ${SAFEPATH_WARNINGS})
 
@@ -29,10 +30,13 @@ function(safepath_cortex_image target)
   set_target_properties(${target} PROPERTIES LINK_DEPENDS "${SAFEPATH_BOARD_DIR}/${SAFEPATH_BOARD}.ld;${SAFEPATH_BOARD_DIR}/sections.ld")
 endfunction()
 
-# The product: planner + HIMM + navigator + P2OS client over a UART stub,
-# 100 x 100 cells, in the build folder's top level.
-add_executable(safepath-firmware firmware/main.cpp)
+# The product: planner + HIMM + navigator + P2OS client on the board's
+# UART0, 100 x 100 cells, in the build folder's top level. It reports its
+# ticks against the part's clock and the preset's budget.
+add_executable(safepath-firmware firmware/main.cpp firmware/text_line.cpp drivers/cmsdk_uart.cpp)
 safepath_cortex_image(safepath-firmware)
+target_compile_definitions(safepath-firmware PRIVATE SAFEPATH_PART_CLOCK_MHZ=${SAFEPATH_CLOCK_MHZ}
+                                                     SAFEPATH_TICK_BUDGET=${SAFEPATH_TICK_BUDGET})
 set_target_properties(safepath-firmware PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_test(NAME firmware_image_runs COMMAND safepath-firmware)
 set_tests_properties(firmware_image_runs PROPERTIES TIMEOUT 60 LABELS target)

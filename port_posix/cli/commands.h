@@ -4,7 +4,7 @@
 namespace safepath::posix {
 
 constexpr int kExitOk = 0;
-constexpr int kExitNoPath = 1;  // no path / goal not reached
+constexpr int kExitNoPath = 1;  // no path / goal not reached (sim --once: a contact)
 constexpr int kExitUsage = 2;   // bad usage, parameters or input file
 constexpr int kExitLink = 3;    // run: no robot answered, robot refused, or the link stayed down
 

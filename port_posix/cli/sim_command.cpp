@@ -6,6 +6,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <string>
@@ -53,6 +54,13 @@ void print_sim_help(std::FILE* out) {
                "  --handshake-timeout S  drop a TCP client that has not sent OPEN within S seconds\n"
                "                     (default 10)\n"
                "  --idle-timeout S   drop a TCP client that sent nothing for S seconds (default 30)\n"
+               "  --once             serve one client, then exit (0 when it touched nothing,\n"
+               "                     1 after a contact)\n"
+               "\n"
+               "After each client the stable line 'safepath sim: session time_s T distance_m D\n"
+               "contacts N min_clearance_m C cell X,Y' says what the robot did in it: the\n"
+               "moves stopped by an obstacle, the smallest gap between its disc and the\n"
+               "true world, and where it ended (map cell).\n"
                "  -h, --help         this text\n");
 }
 
@@ -82,34 +90,66 @@ void refuse_waiting_clients(int server_fd) {
   }
 }
 
+// What the robot did during one connection, against the true world.
+struct SessionRecord {
+  std::uint64_t time_us = 0;
+  double distance_m = 0.0;
+  std::uint32_t contacts = 0;
+  double min_clearance_m = 1e9;
+};
+
+void say_session(const SessionRecord& record, const RobotSim& sim, const GridMap& world, double resolution_m) {
+  const GridPose at = world_to_map(sim.pose(), world.height * resolution_m);
+  std::printf("safepath sim: session time_s %.1f distance_m %.2f contacts %u min_clearance_m %.3f cell %d,%d\n",
+              static_cast<double>(record.time_us) * 1e-6, record.distance_m, static_cast<unsigned>(record.contacts),
+              record.min_clearance_m, static_cast<int>(std::floor(at.x_m / resolution_m)),
+              static_cast<int>(std::floor(at.y_m / resolution_m)));
+  std::fflush(stdout);
+}
+
 // Serves one connection until it closes (or CLOSE on TCP, a time-out, or a
 // signal). Each connection has its own clock, starting at 0.
-void serve(FdSerialPort& port, RobotSim& sim, bool tcp, int server_fd, const ServeLimits& limits) {
+SessionRecord serve(FdSerialPort& port, RobotSim& sim, bool tcp, int server_fd, const ServeLimits& limits) {
   MonotonicClock clock;
   const std::uint64_t t0 = clock.now_us();
   std::uint64_t next = 0;
   std::uint64_t last_heard = 0;
+  SessionRecord record;
+  const std::uint32_t contacts_before = sim.contacts();
+  double last_x = sim.pose().x_m, last_y = sim.pose().y_m;
+  const auto account = [&] {
+    record.time_us = next;
+    record.contacts = sim.contacts() - contacts_before;
+    record.distance_m += std::hypot(sim.pose().x_m - last_x, sim.pose().y_m - last_y);
+    last_x = sim.pose().x_m;
+    last_y = sim.pose().y_m;
+    const double clearance = sim.clearance_m();
+    if (clearance < record.min_clearance_m) record.min_clearance_m = clearance;
+  };
   sim.reset_link(0);
+  account();
   while (!g_stop_requested) {
     next += 10000;
     clock.wait_until_us(t0 + next);
     if (tcp) refuse_waiting_clients(server_fd);
     const hal::SerialResult heard = feed_robot_sim(sim, port, next);
-    if (heard.status != hal::SerialStatus::ok && tcp) return;
+    if (heard.status != hal::SerialStatus::ok && tcp) return record;
     if (heard.bytes) last_heard = next;
     sim.advance(next);
-    if (drain_robot_sim(sim, port).status != hal::SerialStatus::ok && tcp) return;
+    account();
+    if (drain_robot_sim(sim, port).status != hal::SerialStatus::ok && tcp) return record;
     if (!tcp) continue;
-    if (sim.close_requested()) return;  // as MobileSim: CLOSE ends the TCP session
+    if (sim.close_requested()) return record;  // as MobileSim: CLOSE ends the TCP session
     if (sim.link() == RobotSim::Link::waiting && next > limits.handshake_timeout_us) {
       say("dropped a client that did not complete the handshake in time");
-      return;
+      return record;
     }
     if (next > last_heard + limits.idle_timeout_us) {
       say("dropped a client that went silent");
-      return;
+      return record;
     }
   }
+  return record;
 }
 
 bool parse_seconds(const std::string& text, std::uint64_t& us) {
@@ -128,6 +168,7 @@ int run_sim_command(int argc, char** argv) {
   SimConfig config;
   std::string listen = "127.0.0.1:8101";
   bool use_pty = false;
+  bool once = false;
   ServeLimits limits;
   std::string option;
   while (args.next_option(option, print_sim_help)) {
@@ -145,6 +186,8 @@ int run_sim_command(int argc, char** argv) {
       args.value_of(option, listen);
     } else if (option == "--pty") {
       use_pty = true;
+    } else if (option == "--once") {
+      once = true;
     } else if (option == "--answer-config") {
       config.answer_config = true;
     } else if (option == "--robot") {
@@ -203,9 +246,10 @@ int run_sim_command(int argc, char** argv) {
     std::printf("safepath sim: serving P2OS on %s\n", pty.path.c_str());
     std::fflush(stdout);
     FdSerialPort port(pty.fd);
-    serve(port, sim, false, -1, limits);
+    const SessionRecord record = serve(port, sim, false, -1, limits);
+    say_session(record, sim, world, config.resolution_m);
     std::printf("safepath sim: stopped\n");
-    return kExitOk;
+    return once && record.contacts > 0 ? kExitNoPath : kExitOk;
   }
   const OpenResult server = listen_tcp(listen.substr(0, colon), static_cast<int>(tcp_port));
   if (server.fd < 0) {
@@ -218,6 +262,7 @@ int run_sim_command(int argc, char** argv) {
   std::printf("safepath sim: listening on %s:%u\n", listen.substr(0, colon).c_str(),
               static_cast<unsigned>(ntohs(bound.sin_port)));
   std::fflush(stdout);
+  int status = kExitOk;
   while (!g_stop_requested) {
     pollfd p{server.fd, POLLIN, 0};
     if (poll(&p, 1, 200) <= 0) continue;
@@ -227,12 +272,15 @@ int run_sim_command(int argc, char** argv) {
     FdSerialPort connection(client);
     const int flags = 1;
     setsockopt(client, SOL_SOCKET, SO_KEEPALIVE, &flags, sizeof flags);
-    serve(connection, sim, true, server.fd, limits);
+    const SessionRecord record = serve(connection, sim, true, server.fd, limits);
     say("client gone");
+    say_session(record, sim, world, config.resolution_m);
+    if (record.contacts > 0) status = kExitNoPath;
+    if (once) break;
   }
   ::close(server.fd);
   std::printf("safepath sim: stopped\n");
-  return kExitOk;
+  return once ? status : kExitOk;
 }
 
 }  // namespace safepath::posix

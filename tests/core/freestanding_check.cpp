@@ -48,6 +48,7 @@ int safepath_freestanding_client_check() {
 }
 
 #include "core/app/firmware_loop.h"
+#include "core/app/mission.h"
 #include "core/nav/follower.h"
 #include "core/nav/grid_pose.h"
 #include "core/nav/navigator.h"
@@ -64,6 +65,14 @@ int safepath_freestanding_navigator_check() {
   safepath::NavigatorInput in;
   in.link_up = true;
   return static_cast<int>(g_navigator.tick(in).state);
+}
+
+int safepath_freestanding_mission_check() {
+  safepath::app::MissionSpec spec;
+  (void)safepath::app::parse_mission("image --goal 3,4", spec);
+  safepath::app::MissionProgress progress;
+  (void)progress.begin(spec, 0);
+  return static_cast<int>(progress.step(safepath::NavigatorState::arrived, true, 1).new_goal);
 }
 
 #include "core/app/firmware_config.h"

@@ -79,9 +79,18 @@ extern "C" __attribute__((optimize("no-tree-loop-distribute-patterns"), noreturn
   safepath::board::semihost_exit(app_main());
 }
 
+// External interrupts the images may wire (weak: an image that does not
+// define one gets Unwired_Irq_Handler, which reports and exits). The MPS2
+// boards' UART0 receive and transmit lines are interrupts 0 and 1.
+extern "C" void Unwired_Irq_Handler() { Default_Handler(); }
+extern "C" void Uart0Rx_Handler() __attribute__((weak, alias("Unwired_Irq_Handler")));
+extern "C" void Uart0Tx_Handler() __attribute__((weak, alias("Unwired_Irq_Handler")));
+
 using Vector = void (*)();
 
-extern "C" __attribute__((section(".isr_vector"), used)) const Vector g_vector_table[16] = {
+// The 16 core exceptions, then external interrupts 0 to 31 (QEMU's MPS2
+// NVIC has 32 lines).
+extern "C" __attribute__((section(".isr_vector"), used)) const Vector g_vector_table[16 + 32] = {
     reinterpret_cast<Vector>(_estack),
     Reset_Handler,
     Default_Handler,  // NMI
@@ -98,4 +107,36 @@ extern "C" __attribute__((section(".isr_vector"), used)) const Vector g_vector_t
     nullptr,
     Default_Handler,  // PendSV
     SysTick_Handler,
+    Uart0Rx_Handler,  // IRQ 0
+    Uart0Tx_Handler,  // IRQ 1
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
+    Default_Handler,
 };
