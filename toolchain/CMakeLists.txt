@@ -84,3 +84,28 @@ add_custom_target(size-report COMMAND ${_size_report} USES_TERMINAL VERBATIM)
 add_dependencies(size-report safepath-firmware safepath_target_tests)
 add_test(NAME firmware_budgets COMMAND ${_size_report})
 set_tests_properties(firmware_budgets PROPERTIES TIMEOUT 400 LABELS target)
+
+# Firmware in the loop (in_the_loop.sh): the image under QEMU drives the
+# host's simulated Pioneer (safepath sim) over its UART. The test runs a
+# short round trip through a door and checks the mission, no contact, the
+# worst live tick (the budget where it is enforced, else the regression
+# ceiling) and the same outcome from the host build of the configuration;
+# `run-in-the-loop` drives the bundled office there and back and prints
+# the report. Both need the host preset's safepath.
+set(SAFEPATH_HOST_SAFEPATH "${PROJECT_SOURCE_DIR}/build/host/bin/safepath" CACHE FILEPATH
+    "the host build's safepath, whose simulator the in-the-loop runs use")
+if(SAFEPATH_ENFORCE_TICK_BUDGET)
+  set(_live_tick_limit ${SAFEPATH_TICK_BUDGET})
+else()
+  set(_live_tick_limit ${SAFEPATH_TICK_CEILING})
+endif()
+set(_in_the_loop ${CMAKE_CURRENT_SOURCE_DIR}/in_the_loop.sh --qemu "${SAFEPATH_QEMU_ARM}" --machine ${SAFEPATH_QEMU_MACHINE}
+                 --firmware $<TARGET_FILE:safepath-firmware> --safepath ${SAFEPATH_HOST_SAFEPATH} --name ${SAFEPATH_TARGET_NAME}
+                 --max-tick ${_live_tick_limit})
+add_test(NAME firmware_in_the_loop
+         COMMAND ${_in_the_loop} --world ${PROJECT_SOURCE_DIR}/tests/target/worlds/two_rooms.map --start 5,5 --goal 33,24
+                 --leg-time 120 --compare-host)
+# Real time against the simulator: alone, with room for a loaded machine.
+set_tests_properties(firmware_in_the_loop PROPERTIES TIMEOUT 400 RUN_SERIAL TRUE SKIP_RETURN_CODE 77 LABELS target)
+add_custom_target(run-in-the-loop COMMAND ${_in_the_loop} --compare-host USES_TERMINAL VERBATIM)
+add_dependencies(run-in-the-loop safepath-firmware)

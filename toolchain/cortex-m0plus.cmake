@@ -10,11 +10,10 @@ set(SAFEPATH_BOARD mps2)
 # clock and the worst navigator tick allowed, in instructions.
 set(SAFEPATH_CLOCK_MHZ 48)
 set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
-set(SAFEPATH_TICK_BUDGET 4800000)
-# Not met: reported, not enforced. The regression ceiling, enforced, sits
-# a few per cent above the worst tick of the recorded run (the budgets
-# table, size-report, has today's figure); QEMU's instruction counts are
-# exact, so any growth past it is a real regression.
-set(SAFEPATH_ENFORCE_TICK_BUDGET OFF CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
-set(SAFEPATH_TICK_CEILING 6400000)
+# 4 M instructions: 83 ms at 48 MHz (one instruction per cycle), a sixth
+# of the 0.1 s period left for the rest. Met since the images sweep once
+# per decision (2026-12-18), so enforced, with the budget as the ceiling.
+set(SAFEPATH_TICK_BUDGET 4000000)
+set(SAFEPATH_ENFORCE_TICK_BUDGET ON CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
+set(SAFEPATH_TICK_CEILING 4000000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

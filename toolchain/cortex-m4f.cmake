@@ -9,7 +9,9 @@ set(SAFEPATH_CLOCK_MHZ 168)
 set(SAFEPATH_ENFORCE_FLASH ON)  # the 64 KiB flash budget is the M4F part's
 set(SAFEPATH_TICK_BUDGET 2000000)
 # Met since the paged-float potential (the budgets table has the figure), so
-# enforced; the regression ceiling is then the budget itself.
+# enforced. The regression ceiling, enforced too, is the 1.5 M the worst
+# tick has met since the images sweep once per decision (2026-12-18):
+# QEMU's counts are exact, so any growth past it is a real regression.
 set(SAFEPATH_ENFORCE_TICK_BUDGET ON CACHE BOOL "fail firmware_budgets when the worst navigator tick is over budget")
-set(SAFEPATH_TICK_CEILING 2000000)
+set(SAFEPATH_TICK_CEILING 1500000)
 include(${CMAKE_CURRENT_LIST_DIR}/arm-none-eabi.cmake)

@@ -48,12 +48,14 @@ using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 inline NavigatorConfig firmware_navigator_config() {
   NavigatorConfig config;
   config.hnn.ku = 0.0;
+  config.budget.sweeps = 1;
   return config;
 }
 
 // The paper's S: the robot starts at cell (5, 5), facing +x.
+constexpr Cell kFirmwareStart{5, 5};
 inline GridPose firmware_origin(const NavigatorConfig& config) {
-  return GridPose{5.5 * config.resolution_m, 5.5 * config.resolution_m, 0.0};
+  return GridPose{(kFirmwareStart.x + 0.5) * config.resolution_m, (kFirmwareStart.y + 0.5) * config.resolution_m, 0.0};
 }
 
 }  // namespace safepath::firmware

@@ -111,6 +111,19 @@ struct NavigatorConfig {
   }
 };
 
+// The planner's parameters a navigator runs with: the configured network,
+// and C-space grown by the robot's radius plus the margin, in cells (to
+// each obstacle cell's centre, or with margin_to_surface to the nearest
+// point of its square: the robot's centre then keeps radius + margin from
+// every surface the map holds, whatever the cell size).
+inline HnnParams navigator_planner_params(const NavigatorConfig& config) {
+  HnnParams params = config.hnn;
+  const double clearance_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
+  params.robot_radius_cells =
+      config.margin_to_surface ? surface_clearance_radius_cells(clearance_cells) : clearance_cells;
+  return params;
+}
+
 struct NavigatorInput {
   std::uint64_t now_us = 0;
   bool link_up = false;
@@ -149,11 +162,7 @@ class Navigator {
 
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
-    // C-space in metres: the centre of every free cell keeps radius +
-    // margin from the nearest point of every obstacle cell's square.
-    const double clearance_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
-    config_.hnn.robot_radius_cells =
-        config.margin_to_surface ? surface_clearance_radius_cells(clearance_cells) : clearance_cells;
+    config_.hnn = navigator_planner_params(config);
     himm_ = HimmGrid<W, H>(config.himm);
     sonar_health_.configure(config.sonar_health);
     guard_.configure(config.guard, config.robot_radius_mm);

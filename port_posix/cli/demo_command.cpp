@@ -4,6 +4,7 @@
 #include <fstream>
 #include <string>
 
+#include "core/app/firmware_config.h"
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/contact_json.h"
@@ -30,7 +31,8 @@ void print_demo_help(std::FILE* out) {
                "  --start X,Y        start cell S (default 5,5)\n"
                "  --goal X,Y         goal cell G (default 88,78)\n"
                "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as possible)\n"
-               "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"
+               "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default "
+               "50)\n" SAFEPATH_FIRMWARE_CONFIG_HELP
                "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
                "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
                "  --himm-threshold T HIMM certainty from which a cell is an obstacle (default 8)\n"
@@ -66,6 +68,7 @@ int run_demo_command(int argc, char** argv) {
   std::string svg_path = "safepath-demo.svg";
   std::string csv_path = "safepath-demo.csv";
   bool json = false;
+  if (wants_firmware_config(argc, argv, 2)) options.navigator = firmware::firmware_navigator_config();
   std::string option;
   while (args.next_option(option, print_demo_help)) {
     std::string value;
@@ -80,6 +83,8 @@ int run_demo_command(int argc, char** argv) {
       if (!parse_double(value, options.resolution_m) || options.resolution_m < 0.02 || options.resolution_m > 1.0) {
         args.fail("--resolution needs metres per cell from 0.02 to 1");
       }
+    } else if (option == "--firmware-config") {
+      // applied before the loop
     } else if (option == "--margin-to-surface") {
       options.navigator.margin_to_surface = true;
     } else if (option == "--margin-mm") {

@@ -7,10 +7,12 @@
 #include <string>
 #include <thread>
 
+#include "core/app/firmware_config.h"
 #include "port_posix/campaign/campaign.h"
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
 #include "port_posix/cli/contact_json.h"
+#include "port_posix/cli/plan_options.h"
 #include "port_posix/output/json_writer.h"
 #include "port_posix/worlds/bundled_world.h"
 
@@ -18,33 +20,34 @@ namespace safepath::posix {
 namespace {
 
 void print_eval_help(std::FILE* out) {
-  std::fprintf(out,
-               "usage: safepath eval [options]\n"
-               "\n"
-               "Runs the closed-loop campaign: the firmware drives the simulated Pioneer 2 (P2OS\n"
-               "over a pseudo-terminal, lockstep) from S to G through an unknown world and back\n"
-               "with the map it learned, on the bundled office and six generated world families\n"
-               "at 0.1 m (furnished rooms, a corridor with rooms, a warehouse, clutter, dead\n"
-               "ends, U-traps): 30 start/goal pairs, each under every seed.\n"
-               "\n"
-               "  --seeds N          sonar noise seeds 1..N per pair (default 3)\n"
-               "  --pairs N          only the first N pairs (default all 30; the order is\n"
-               "                     round robin over the families)\n"
-               "  --suite-seed N     other generated worlds and pairs by the same rule (default 1,\n"
-               "                     the fixed suite): a holdout for independent checks\n"
-               "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
-               "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"
-               "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
-               "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
-               "  --jobs N           runs in parallel (default: the number of cores)\n"
-               "  --json             one JSON object: every run and the summary\n"
-               "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"
-               "                     so one run can be replayed and drawn with\n"
-               "                     'safepath demo --world DIR/<world>.map --start X,Y --goal X,Y --seed N'\n"
-               "  -h, --help         this text\n"
-               "\n"
-               "Progress goes to stderr, one line per run. Exit status: 0 every round trip\n"
-               "completed with no contact; 1 otherwise; 2 bad usage.\n");
+  std::fprintf(
+      out,
+      "usage: safepath eval [options]\n"
+      "\n"
+      "Runs the closed-loop campaign: the firmware drives the simulated Pioneer 2 (P2OS\n"
+      "over a pseudo-terminal, lockstep) from S to G through an unknown world and back\n"
+      "with the map it learned, on the bundled office and six generated world families\n"
+      "at 0.1 m (furnished rooms, a corridor with rooms, a warehouse, clutter, dead\n"
+      "ends, U-traps): 30 start/goal pairs, each under every seed.\n"
+      "\n"
+      "  --seeds N          sonar noise seeds 1..N per pair (default 3)\n"
+      "  --pairs N          only the first N pairs (default all 30; the order is\n"
+      "                     round robin over the families)\n"
+      "  --suite-seed N     other generated worlds and pairs by the same rule (default 1,\n"
+      "                     the fixed suite): a holdout for independent checks\n"
+      "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
+      "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n" SAFEPATH_FIRMWARE_CONFIG_HELP
+      "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
+      "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
+      "  --jobs N           runs in parallel (default: the number of cores)\n"
+      "  --json             one JSON object: every run and the summary\n"
+      "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"
+      "                     so one run can be replayed and drawn with\n"
+      "                     'safepath demo --world DIR/<world>.map --start X,Y --goal X,Y --seed N'\n"
+      "  -h, --help         this text\n"
+      "\n"
+      "Progress goes to stderr, one line per run. Exit status: 0 every round trip\n"
+      "completed with no contact; 1 otherwise; 2 bad usage.\n");
 }
 
 int usage_error(const std::string& message) { return command_usage_error("eval", message); }
@@ -72,6 +75,7 @@ int run_eval_command(int argc, char** argv) {
   bool json = false;
   std::uint32_t suite_seed = 1;
   std::string save_worlds_dir;
+  if (wants_firmware_config(argc, argv, 2)) options.experiment.navigator = firmware::firmware_navigator_config();
   std::string option;
   while (args.next_option(option, print_eval_help)) {
     std::string value;
@@ -96,6 +100,8 @@ int run_eval_command(int argc, char** argv) {
       if (!args.value_of(option, value)) break;
       if (!parse_unsigned(value, n) || n < 1 || n > 64) args.fail("--jobs needs 1 to 64");
       options.jobs = static_cast<unsigned>(n);
+    } else if (option == "--firmware-config") {
+      // applied before the loop
     } else if (option == "--margin-to-surface") {
       options.experiment.navigator.margin_to_surface = true;
     } else if (option == "--margin-mm") {

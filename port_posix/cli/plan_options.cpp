@@ -75,4 +75,11 @@ const char* hnn_options_help() {
          "  --pgm-threshold t  PGM pixels darker than t*maxval are obstacles (default 0.5)\n";
 }
 
+bool wants_firmware_config(int argc, char** argv, int first) {
+  for (int k = first; k < argc; ++k) {
+    if (std::string(argv[k]) == "--firmware-config") return true;
+  }
+  return false;
+}
+
 }  // namespace safepath::posix

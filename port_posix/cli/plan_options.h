@@ -33,4 +33,14 @@ int query_options_outcome(const Arguments& args, const MapQuery& query, const ch
 bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& params, MapLoadOptions& map_options);
 const char* hnn_options_help();
 
+// --firmware-config, for the commands that drive the robot (demo, eval):
+// start from the microcontroller images' navigator settings
+// (firmware::firmware_navigator_config) instead of the host's. Looked for
+// before the option loop, so the other options adjust it in any order.
+bool wants_firmware_config(int argc, char** argv, int first);
+// Its help lines (a macro: the help texts are single literals).
+#define SAFEPATH_FIRMWARE_CONFIG_HELP                                                    \
+  "  --firmware-config  the microcontroller images' navigator settings (ku 0, 1 sweep\n" \
+  "                     per decision: core/app/firmware_config.h) on the host's planner\n"
+
 }  // namespace safepath::posix

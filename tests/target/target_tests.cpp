@@ -255,6 +255,54 @@ void check_firmware_ticks() {
   print("\n");
 }
 
+// ---- 4. a goal change on the fully known office ------------------------------
+// The robot has driven to a goal with the whole office mapped (the EDT and
+// C-space done, the field warm) and is sent back: the decision after the
+// goal change sweeps a cleared field over the whole map, the worst case a
+// user meets on a known map. The planner's part of that tick, with the
+// navigator's parameters and budget.
+void check_goal_change() {
+  const NavigatorConfig config = firmware::firmware_navigator_config();
+  const target::PlannerCase& pc = golden::kPlannerCases[0];
+  if (g_planner.set_params(navigator_planner_params(config)) != ParamCheck::ok) fail("goal change", "parameters", 0);
+  g_planner.clear_map();
+  for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
+    if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
+      (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
+    }
+  }
+  g_planner.commit_map_edits();
+  const Cell there = golden::kRunGoal;
+  const Cell back = firmware::kFirmwareStart;
+  for (int decision = 0; decision < 8; ++decision) {
+    if (g_planner.plan(back, there, config.budget) != PlanStatus::ok) fail("goal change", "the way there", 0);
+  }
+  std::uint64_t phase_instructions[4] = {0, 0, 0, 0};
+  instruction_counter_start();
+  const PlanStatus status = g_planner.plan(there, back, config.budget, [&](PlanPhase phase) {
+    phase_instructions[static_cast<std::size_t>(phase)] = instructions_elapsed();
+    instruction_counter_start();
+  });
+  if (status != PlanStatus::ok && status != PlanStatus::path_too_long) fail("goal change", "the way back", 0);
+  const std::uint64_t total =
+      phase_instructions[0] + phase_instructions[1] + phase_instructions[2] + phase_instructions[3];
+  print("phase goal_change_office_instructions: map ");
+  print_number(phase_instructions[0]);
+  print(", cdt+clear ");
+  print_number(phase_instructions[1]);
+  print(", ");
+  print_number(g_planner.last_sweeps().sweeps_run);
+  print(" sweeps ");
+  print_number(phase_instructions[2]);
+  print(" over ");
+  print_number(g_planner.reachable_count());
+  print(" cells, path ");
+  print_number(phase_instructions[3]);
+  print("\ngoal_change_instructions: ");
+  print_number(total);
+  print("\n");
+}
+
 }  // namespace
 
 extern "C" int app_main() {
@@ -262,6 +310,7 @@ extern "C" int app_main() {
   check_planner();
   check_client_decoding();
   check_firmware_ticks();
+  check_goal_change();
   print(g_failures == 0 ? "RESULT: PASS\n" : "RESULT: FAIL (");
   if (g_failures != 0) {
     print_signed(g_failures);
