@@ -8,7 +8,7 @@
 #   - the simulator saw no contact;
 #   - the worst tick, in instructions, within --max-tick (when given);
 #   - with --compare-host, the same outcome from the host build of the same
-#     firmware configuration (safepath demo --ku 0) on the same world.
+#     firmware configuration (safepath demo --firmware-config) on the same world.
 # Exit status: 0 every check passed; 1 a check failed; 2 bad usage;
 # 77 skipped (QEMU or the host tools missing, outside CI only).
 #
@@ -35,7 +35,7 @@ usage: in_the_loop.sh --qemu QEMU --machine M --firmware ELF --safepath BIN [opt
   --leg-time S         the firmware's time limit per leg, seconds (default 600)
   --timeout S          stop QEMU after S seconds (default: legs x leg time + 60)
   --max-tick N         fail when the worst tick took more than N instructions
-  --compare-host       also run the host build (safepath demo --ku 0) and require
+  --compare-host       also run the host build (safepath demo --firmware-config) and require
                        the same outcome (legs must be 2)
   --name TEXT          a label for the report (e.g. the preset)
   --log-dir DIR        keep firmware.log and sim.log here (default: a temporary folder, removed)
@@ -175,7 +175,7 @@ if [ "$compare_host" = 1 ]; then
     echo "in_the_loop.sh: --compare-host needs --legs 2 (safepath demo drives there and back)" >&2
     exit 2
   fi
-  "$safepath" demo "${world_args[@]}" --start "$start" --goal "$goal" --ku 0 --json \
+  "$safepath" demo "${world_args[@]}" --start "$start" --goal "$goal" --firmware-config --json \
     --svg "$work/host.svg" --csv "$work/host.csv" >"$work/host.json" 2>"$work/host.err"
   host_rc=$?
   host_status="$(sed -n 's/^{"status":"\([a-z_]*\)".*/\1/p' "$work/host.json")"

@@ -65,7 +65,11 @@ class FirmwareLoop {
     link_.close(now_us);
   }
 
-  FirmwareTick tick(std::uint64_t now_us) {
+  FirmwareTick tick(std::uint64_t now_us) { return tick(now_us, NoTickObserver{}); }
+  // The same, calling observe(TickPhase) as each part of the tick ends
+  // (navigator.h, TickPhase).
+  template <typename TickObserver>
+  FirmwareTick tick(std::uint64_t now_us, TickObserver&& observe) {
     FirmwareTick result;
     link_.service(now_us);
     (void)sonar_.take_readings(result.readings, NavigatorType::kMaxReadingsPerTick, result.reading_count);
@@ -81,9 +85,12 @@ class FirmwareLoop {
     in.mount_count = mount_count_;
     result.link_up = in.link_up;
     result.drive = in.drive;
-    result.output = navigator_.tick(in);
+    observe(TickPhase::link_in);
+    result.output = navigator_.tick(in, observe);
     if (in.link_up) (void)drive_.set_velocity(result.output.translation_mm_s, result.output.rotation_deg_s);
+    observe(TickPhase::decide);
     link_.service(now_us);  // send the command now, not one period later
+    observe(TickPhase::link_out);
     return result;
   }
 

@@ -124,6 +124,17 @@ inline HnnParams navigator_planner_params(const NavigatorConfig& config) {
   return params;
 }
 
+// The parts of one firmware tick, in order: the robot link taking what
+// arrived, the HIMM map's rays, the planner's EDT and C-space, its BFS
+// order (with a cold field's reset), its sweeps, the path, the decision
+// (follower, guard, patience), and the link sending the command. The
+// navigator reports mapping to path, the firmware loop the rest.
+enum class TickPhase : unsigned char { link_in, mapping, edt, bfs, sweeps, path, decide, link_out };
+constexpr int kTickPhaseCount = 8;
+struct NoTickObserver {
+  void operator()(TickPhase) const {}
+};
+
 struct NavigatorInput {
   std::uint64_t now_us = 0;
   bool link_up = false;
@@ -200,7 +211,12 @@ class Navigator {
   }
   void cancel() { state_ = NavigatorState::idle; }
 
-  NavigatorOutput tick(const NavigatorInput& in) {
+  NavigatorOutput tick(const NavigatorInput& in) { return tick(in, NoTickObserver{}); }
+  // The same, calling observe(TickPhase) as each part of the tick ends
+  // (mapping, edt, bfs, sweeps, path; a part that does not run this tick
+  // is not reported), so a target can count each part's cost.
+  template <typename TickObserver>
+  NavigatorOutput tick(const NavigatorInput& in, TickObserver&& observe) {
     NavigatorOutput out;
     pose_ = from_odometry(origin_, in.drive.odometry.x_mm, in.drive.odometry.y_mm, in.drive.odometry.theta_deg);
     // The time this tick stands for: since the previous one (none before the
@@ -218,13 +234,14 @@ class Navigator {
     }
     if (state_ == NavigatorState::link_lost) state_ = NavigatorState::navigating;
     out.cells_changed = map_readings(in);
+    observe(TickPhase::mapping);
     out.dead_discs = sonar_health_.dead_mask();
     if (state_ == NavigatorState::navigating && contact(in.drive)) state_ = NavigatorState::fault;
     if (state_ != NavigatorState::navigating) {
       out.state = state_;
       return out;
     }
-    act(out, elapsed_us);
+    act(out, elapsed_us, observe);
     out.state = state_;
     return out;
   }
@@ -344,13 +361,20 @@ class Navigator {
     }
   }
 
-  void act(NavigatorOutput& out, std::uint32_t elapsed_us) {
+  template <typename TickObserver>
+  void act(NavigatorOutput& out, std::uint32_t elapsed_us, TickObserver& observe) {
     const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
-    const Cell start = nearest_unblocked(here);
+    const Cell start = nearest_unblocked(here);  // brings the EDT and C-space up to date
     // A goal inside grown C-space (or under a sonar artefact) is approached
     // at the nearest free cell within a few cells instead.
     const Cell goal = nearest_unblocked(goal_);
-    const PlanStatus status = planner_.plan(start, goal, config_.budget);
+    observe(TickPhase::edt);
+    // The planner's own map phase finds nothing left to do: it counts with the BFS.
+    const PlanStatus status = planner_.plan(start, goal, config_.budget, [&observe](PlanPhase phase) {
+      if (phase == PlanPhase::order) observe(TickPhase::bfs);
+      if (phase == PlanPhase::sweeps) observe(TickPhase::sweeps);
+      if (phase == PlanPhase::path) observe(TickPhase::path);
+    });
     out.plan_status = status;
     out.sweeps = planner_.last_sweeps().sweeps_run;
     // A path longer than the buffer still starts with the buffer's cells,

@@ -185,6 +185,15 @@ void check_client_decoding() {
 }
 
 // ---- 3. the firmware tick ------------------------------------------------------
+void print_parts(const std::uint64_t (&parts)[kTickPhaseCount]) {
+  const char* names[kTickPhaseCount] = {" link_in ", ", mapping ", ", edt ",    ", bfs ",
+                                        ", sweeps ", ", path ",    ", decide ", ", link_out "};
+  for (int p = 0; p < kTickPhaseCount; ++p) {
+    print(names[p]);
+    print_number(parts[p]);
+  }
+}
+
 target::ReplayPort g_port;
 firmware::FirmwareRobot g_robot(g_port, hal::p2os::kP2dx);
 firmware::FirmwareLoop g_firmware(g_robot);
@@ -197,16 +206,30 @@ void check_firmware_ticks() {
   g_firmware.set_goal(golden::kRunGoal);
   std::uint64_t total = 0, worst = 0;
   std::size_t worst_tick = 0, worst_swept = 0, worst_map_cells = 0, worst_changed = 0;
+  std::uint64_t worst_parts[kTickPhaseCount] = {};       // each part's worst over the run
+  std::uint64_t worst_tick_parts[kTickPhaseCount] = {};  // the parts of the worst tick
   for (std::size_t k = 0; k < kTickCount; ++k) {
     const target::RecordedTick& t = golden::kTicks[k];
     if (!g_port.feed(golden::kRobotBytes + t.robot_offset, t.robot_count)) fail("tick", "replay queue full", k);
     g_port.clear_written();
+    // Each part's count from the end of the one before (the observer's own
+    // few instructions included).
+    std::uint64_t parts[kTickPhaseCount] = {};
+    std::uint64_t part_start = 0;
     instruction_counter_start();
-    const app::FirmwareTick r = g_firmware.tick(t.time_us);
+    const app::FirmwareTick r = g_firmware.tick(t.time_us, [&](TickPhase phase) {
+      const std::uint64_t now = instructions_elapsed();
+      parts[static_cast<int>(phase)] = now - part_start;
+      part_start = now;
+    });
     const std::uint64_t instructions = instructions_elapsed();
     g_tick_instructions[k] = static_cast<std::uint32_t>(instructions);
     total += instructions;
+    for (int p = 0; p < kTickPhaseCount; ++p) {
+      if (parts[p] > worst_parts[p]) worst_parts[p] = parts[p];
+    }
     if (instructions > worst) {
+      for (int p = 0; p < kTickPhaseCount; ++p) worst_tick_parts[p] = parts[p];
       worst = instructions;
       worst_tick = k;
       worst_swept = g_firmware.navigator().planner().reachable_count();
@@ -250,6 +273,10 @@ void check_firmware_ticks() {
   print(" cells of map update, ");
   print_number(worst_swept);
   print(" cells swept)");
+  print("\nphase tick_parts_worst:");
+  print_parts(worst_parts);
+  print("\nphase worst_tick_parts:");
+  print_parts(worst_tick_parts);
   print("\ntick_instructions_max: ");
   print_number(worst);
   print("\n");
