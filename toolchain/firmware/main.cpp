@@ -59,13 +59,15 @@ void say(const TextLine& line) {
   safepath::board::semihost_write("\n");
 }
 
-std::uint64_t now_us() { return safepath::board::systick_counts() / (kSysTickHz / 1000000); }
+std::uint64_t now_us() { return safepath::board::systick_us(); }
+// Counts the summary prints (a tick's instructions fit 32 bits many times over).
+std::uint32_t u32(std::uint64_t v) { return v < 0xFFFFFFFFu ? static_cast<std::uint32_t>(v) : 0xFFFFFFFFu; }
 
 // The map size, for the size report's bytes per cell.
 void write_map_cells() {
   TextLine line;
   line.text("firmware_map_cells: ")
-      .number(static_cast<std::uint64_t>(safepath::firmware::kMapCells) * safepath::firmware::kMapCells)
+      .number(static_cast<std::uint32_t>(safepath::firmware::kMapCells) * safepath::firmware::kMapCells)
       .text("\n");
   safepath::board::semihost_write(line.c_str());
 }
@@ -144,11 +146,11 @@ int run_mission(const safepath::app::MissionSpec& spec) {
           .text(" goal ")
           .pair(spec.goal.x, spec.goal.y)
           .text(" legs ")
-          .number(static_cast<std::uint64_t>(spec.legs))
+          .number(static_cast<std::uint32_t>(spec.legs))
           .text(", part clock ")
           .number(SAFEPATH_PART_CLOCK_MHZ)
           .text(" MHz, tick budget ")
-          .number(kTickBudgetInstructions)
+          .number(u32(kTickBudgetInstructions))
           .text(" instructions"));
   TickStats stats;
   NavigatorState last_state = NavigatorState::idle;
@@ -159,7 +161,7 @@ int run_mission(const safepath::app::MissionSpec& spec) {
   while (progress.running()) {
     while (safepath::board::systick_wraps() < next_clock_tick) safepath::board::wait_for_interrupt();
     const std::uint64_t start_counts = safepath::board::systick_counts();
-    const std::uint64_t t_us = start_counts / (kSysTickHz / 1000000);
+    const std::uint64_t t_us = now_us();
     const safepath::app::FirmwareTick tick = control_tick(t_us);
     const std::uint64_t instructions =
         (safepath::board::systick_counts() - start_counts) * kInstructionsPerSysTickCount;
@@ -178,7 +180,7 @@ int run_mission(const safepath::app::MissionSpec& spec) {
       const int leg = progress.legs_reached() - 1;
       say(TextLine()
               .text("leg ")
-              .number(static_cast<std::uint64_t>(leg + 1))
+              .number(static_cast<std::uint32_t>(leg + 1))
               .text(" reached in ")
               .seconds(progress.leg_time_us(leg))
               .text(" s"));
@@ -202,26 +204,28 @@ int run_mission(const safepath::app::MissionSpec& spec) {
           .text("summary end ")
           .text(safepath::app::to_string(progress.end()))
           .text(" legs ")
-          .number(static_cast<std::uint64_t>(progress.legs_reached()))
+          .number(static_cast<std::uint32_t>(progress.legs_reached()))
           .text("/")
-          .number(static_cast<std::uint64_t>(spec.legs))
+          .number(static_cast<std::uint32_t>(spec.legs))
           .text(" time_s ")
           .seconds(now_us())
           .text(" ticks ")
-          .number(stats.count));
+          .number(u32(stats.count)));
   say(TextLine()
           .text("summary worst_tick_instructions ")
-          .number(stats.worst_instructions)
+          .number(u32(stats.worst_instructions))
           .text(" at_s ")
           .seconds(stats.worst_at_us)
           .text(" mean_tick_instructions ")
-          .number(stats.count ? stats.sum_instructions / stats.count : 0)
+          .number(stats.count ? u32(static_cast<std::uint64_t>(static_cast<double>(stats.sum_instructions) /
+                                                               static_cast<double>(stats.count)))
+                              : 0)
           .text(" over_budget ")
-          .number(stats.over_budget)
+          .number(u32(stats.over_budget))
           .text(" over_period ")
-          .number(stats.over_period)
+          .number(u32(stats.over_period))
           .text(" late ")
-          .number(stats.late));
+          .number(u32(stats.late)));
   say(TextLine()
           .text("summary uart received ")
           .number(uart.bytes_received)
@@ -234,7 +238,7 @@ int run_mission(const safepath::app::MissionSpec& spec) {
   for (int leg = 0; leg < progress.legs_reached(); ++leg) {
     say(TextLine()
             .text("summary leg ")
-            .number(static_cast<std::uint64_t>(leg + 1))
+            .number(static_cast<std::uint32_t>(leg + 1))
             .text(" time_s ")
             .seconds(progress.leg_time_us(leg)));
   }

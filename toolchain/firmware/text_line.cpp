@@ -8,8 +8,8 @@ TextLine& TextLine::text(const char* s) {
   return *this;
 }
 
-TextLine& TextLine::number(std::uint64_t v) {
-  char digits[20];
+TextLine& TextLine::number(std::uint32_t v) {
+  char digits[10];
   std::size_t count = 0;
   do {
     digits[count++] = static_cast<char>('0' + v % 10);
@@ -22,13 +22,14 @@ TextLine& TextLine::number(std::uint64_t v) {
 
 TextLine& TextLine::pair(std::int32_t x, std::int32_t y) {
   if (x < 0) text("-");
-  number(static_cast<std::uint64_t>(x < 0 ? -static_cast<std::int64_t>(x) : x)).text(",");
+  number(x < 0 ? 0u - static_cast<std::uint32_t>(x) : static_cast<std::uint32_t>(x)).text(",");
   if (y < 0) text("-");
-  return number(static_cast<std::uint64_t>(y < 0 ? -static_cast<std::int64_t>(y) : y));
+  return number(y < 0 ? 0u - static_cast<std::uint32_t>(y) : static_cast<std::uint32_t>(y));
 }
 
 TextLine& TextLine::seconds(std::uint64_t us) {
-  const std::uint64_t tenths = (us + 50000) / 100000;
+  const std::uint32_t capped = us < 0xFFFFFFFFu - 50000u ? static_cast<std::uint32_t>(us) : 0xFFFFFFFFu - 50000u;
+  const std::uint32_t tenths = (capped + 50000u) / 100000u;
   number(tenths / 10).text(".");
   return number(tenths % 10);
 }

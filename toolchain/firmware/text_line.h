@@ -14,10 +14,11 @@ class TextLine {
   static constexpr std::size_t kCapacity = 192;
 
   TextLine& text(const char* s);
-  TextLine& number(std::uint64_t v);
+  TextLine& number(std::uint32_t v);
   // x,y
   TextLine& pair(std::int32_t x, std::int32_t y);
-  // Microseconds as seconds with one decimal.
+  // Microseconds as seconds with one decimal (up to 71 minutes; more reads
+  // as that).
   TextLine& seconds(std::uint64_t us);
   const char* c_str() const { return chars_; }
 

@@ -27,20 +27,21 @@ void systick_start(std::uint32_t reload) {
 
 std::uint64_t systick_wraps() { return g_wraps; }
 
+namespace {
 std::uint32_t systick_pending() {
   // ICSR.PENDSTSET: the counter has wrapped and the handler has not run yet.
   return *reinterpret_cast<volatile std::uint32_t*>(0xE000ED04u) & (1u << 26);
 }
+}  // namespace
 
-std::uint64_t systick_counts() {
-  // A wrap reloads the counter before its handler counts it (the handler
-  // may wait for the end of an instruction block, or for interrupts to be
-  // unmasked): a counter read while the wrap is pending belongs to the
-  // next period. Read the pending flag around the counter and the wraps
-  // around both, so a wrap or a handler between the reads is seen; retry
-  // then (a wrap takes reload + 1 counts, so twice in a row is the most).
-  std::uint64_t wraps = 0;
-  std::uint32_t current = 0;
+// The wraps and the counter of one moment. A wrap reloads the counter
+// before its handler counts it (the handler may wait for the end of an
+// instruction block, or for interrupts to be unmasked): a counter read
+// while the wrap is pending belongs to the next period. Read the pending
+// flag around the counter and the wraps around both, so a wrap or a
+// handler between the reads is seen; retry then (a wrap takes reload + 1
+// counts, so twice in a row is the most).
+void read_clock(std::uint64_t& wraps, std::uint32_t& current) {
   std::uint32_t pending = 0;
   for (int attempt = 0; attempt < 4; ++attempt) {
     wraps = g_wraps;
@@ -49,8 +50,24 @@ std::uint64_t systick_counts() {
     if (systick_pending() == pending && g_wraps == wraps) break;
   }
   if (pending != 0) ++wraps;
+}
+
+std::uint64_t systick_counts() {
+  std::uint64_t wraps = 0;
+  std::uint32_t current = 0;
+  read_clock(wraps, current);
   const std::uint32_t reload = g_reload;
   return wraps * (static_cast<std::uint64_t>(reload) + 1) + (reload - current);
+}
+
+std::uint64_t systick_us() {
+  constexpr std::uint32_t kCountsPerUs = kSysTickHz / 1000000;
+  std::uint64_t wraps = 0;
+  std::uint32_t current = 0;
+  read_clock(wraps, current);
+  const std::uint32_t reload = g_reload;
+  const std::uint32_t period_us = (reload + 1) / kCountsPerUs;
+  return wraps * period_us + (reload - current) / kCountsPerUs;
 }
 
 }  // namespace safepath::board

@@ -20,5 +20,9 @@ void systick_start(std::uint32_t reload);
 std::uint64_t systick_counts();
 // Interrupts (wraps) since systick_start().
 std::uint64_t systick_wraps();
+// Microseconds since systick_start() at kSysTickHz, for a reload + 1 that
+// is a whole number of microseconds (32-bit divisions only: a 64-bit one
+// would link libgcc's 700-byte __udivmoddi4).
+std::uint64_t systick_us();
 
 }  // namespace safepath::board
