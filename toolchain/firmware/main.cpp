@@ -49,8 +49,18 @@ char g_command_line[256];
 
 // The one call site of the control tick: the self-check and the mission
 // share it, so the inlined tick is in the image once (64 KiB of flash).
+// Each part of the last tick in SysTick counts (FirmwareLoop's observer:
+// link in, mapping, EDT, BFS, sweeps, path, decide, link out).
+std::uint32_t g_tick_parts[safepath::kTickPhaseCount];
+
 __attribute__((noinline)) safepath::app::FirmwareTick control_tick(std::uint64_t now_us) {
-  return g_firmware.tick(now_us);
+  for (std::uint32_t& part : g_tick_parts) part = 0;
+  std::uint64_t part_start = safepath::board::systick_counts();
+  return g_firmware.tick(now_us, [&part_start](safepath::TickPhase phase) {
+    const std::uint64_t now = safepath::board::systick_counts();
+    g_tick_parts[static_cast<int>(phase)] = static_cast<std::uint32_t>(now - part_start);
+    part_start = now;
+  });
 }
 
 void say(const TextLine& line) {
@@ -101,9 +111,10 @@ struct TickStats {
   std::uint64_t sum_instructions = 0;
   std::uint64_t worst_instructions = 0;
   std::uint64_t worst_at_us = 0;
-  std::uint64_t over_budget = 0;  // ticks above the preset's budget
-  std::uint64_t over_period = 0;  // ticks longer than the period on the part's clock
-  std::uint64_t late = 0;         // control ticks that started a period late (virtual time)
+  std::uint64_t over_budget = 0;                              // ticks above the preset's budget
+  std::uint64_t over_period = 0;                              // ticks longer than the period on the part's clock
+  std::uint64_t late = 0;                                     // control ticks that started a period late (virtual time)
+  std::uint32_t worst_parts[safepath::kTickPhaseCount] = {};  // the worst tick's parts, in SysTick counts
 
   void add(std::uint64_t instructions, std::uint64_t at_us) {
     ++count;
@@ -111,6 +122,7 @@ struct TickStats {
     if (instructions > worst_instructions) {
       worst_instructions = instructions;
       worst_at_us = at_us;
+      for (int p = 0; p < safepath::kTickPhaseCount; ++p) worst_parts[p] = g_tick_parts[p];
     }
     if (instructions > kTickBudgetInstructions) ++over_budget;
     if (instructions > kPeriodInstructions) ++over_period;
@@ -226,6 +238,13 @@ int run_mission(const safepath::app::MissionSpec& spec) {
           .number(u32(stats.over_period))
           .text(" late ")
           .number(u32(stats.late)));
+  TextLine parts;
+  parts.text("summary worst_tick_parts");
+  const char* names[safepath::kTickPhaseCount] = {" link_in ", " mapping ", " edt ",    " bfs ",
+                                                  " sweeps ",  " path ",    " decide ", " link_out "};
+  for (int p = 0; p < safepath::kTickPhaseCount; ++p)
+    parts.text(names[p]).number(u32(static_cast<std::uint64_t>(stats.worst_parts[p]) * kInstructionsPerSysTickCount));
+  say(parts);
   say(TextLine()
           .text("summary uart received ")
           .number(uart.bytes_received)
