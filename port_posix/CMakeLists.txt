@@ -11,6 +11,9 @@ add_library(safepath_posix STATIC
   output/png.cpp
   output/svg_scene.cpp
   baselines/astar.cpp
+  baselines/fast_astar.cpp
+  baselines/grid_graph.cpp
+  baselines/navfn_dijkstra.cpp
   baselines/dstar_lite.cpp
   explore/grid_sensor.cpp
   explore/exploration.cpp

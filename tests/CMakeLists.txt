@@ -14,6 +14,7 @@ add_executable(safepath_tests
   core/plan/test_unknown_cost.cpp
   port_posix/test_grid_map.cpp
   port_posix/test_exploration.cpp
+  port_posix/test_baselines.cpp
   hal/test_p2os_packet.cpp
   hal/test_p2os_client.cpp
   port_posix/test_robot_sim.cpp

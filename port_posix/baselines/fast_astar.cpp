@@ -1,0 +1,63 @@
+#include "port_posix/baselines/fast_astar.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace safepath::posix {
+namespace {
+
+constexpr std::uint32_t kUnreached = 0xFFFFFFFFu;
+
+// Octile distance in open-space step costs: 2 x kUnitCost straight, its
+// rounded sqrt(2) multiple diagonally; never more than any path's cost.
+std::uint32_t heuristic(Cell a, Cell b) {
+  const std::uint32_t dx = static_cast<std::uint32_t>(std::abs(a.x - b.x));
+  const std::uint32_t dy = static_cast<std::uint32_t>(std::abs(a.y - b.y));
+  const std::uint32_t straight = GridGraph::step_cost(GridGraph::kUnitCost, GridGraph::kUnitCost, false);
+  const std::uint32_t diagonal = GridGraph::step_cost(GridGraph::kUnitCost, GridGraph::kUnitCost, true);
+  const std::uint32_t lo = std::min(dx, dy), hi = std::max(dx, dy);
+  return lo * diagonal + (hi - lo) * straight;
+}
+
+}  // namespace
+
+FastAStarResult FastAStar::search(const GridGraph& g, Cell start, Cell goal) {
+  FastAStarResult result;
+  const std::size_t n = static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height);
+  g_.assign(n, kUnreached);
+  parent_.assign(n, kUnreached);
+  if (!g.free(start) || !g.free(goal)) return result;
+  queue_.clear();
+  const std::uint32_t start_index = g.index(start), goal_index = g.index(goal);
+  std::int64_t offset[8];
+  for (int k = 0; k < 8; ++k) offset[k] = static_cast<std::int64_t>(kDirectionDy[k]) * g.width + kDirectionDx[k];
+  g_[start_index] = 0;
+  queue_.push(heuristic(start, goal), start_index);
+  while (!queue_.empty()) {
+    const RadixHeap::Entry e = queue_.pop();
+    const Cell here = g.cell(e.value);
+    if (e.key != g_[e.value] + heuristic(here, goal)) continue;  // stale
+    ++result.settled;
+    if (e.value == goal_index) break;
+    const std::uint8_t legal = g.legal[e.value];
+    const std::uint32_t here_cost = g.cost[e.value];
+    for (int k = 0; k < 8; ++k) {
+      if (!(legal & (1u << k))) continue;
+      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(e.value) + offset[k]);
+      const std::uint32_t cost = g_[e.value] + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
+      if (cost < g_[next]) {
+        g_[next] = cost;
+        parent_[next] = e.value;
+        queue_.push(cost + heuristic(Cell{here.x + kDirectionDx[k], here.y + kDirectionDy[k]}, goal), next);
+      }
+    }
+  }
+  if (g_[goal_index] == kUnreached) return result;
+  result.found = true;
+  result.cost = g_[goal_index];
+  for (std::uint32_t i = goal_index; i != kUnreached; i = parent_[i]) result.path.push_back(g.cell(i));
+  std::reverse(result.path.begin(), result.path.end());
+  return result;
+}
+
+}  // namespace safepath::posix
