@@ -44,3 +44,7 @@ target_compile_options(safepath_posix PRIVATE ${SAFEPATH_WARNINGS})
 add_executable(safepath cli/main.cpp)
 target_link_libraries(safepath PRIVATE safepath_posix)
 target_compile_options(safepath PRIVATE ${SAFEPATH_WARNINGS})
+
+# bench's suite: the MovingAI maps in the repository (--data-dir overrides).
+set_property(SOURCE cli/bench_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             SAFEPATH_MOVINGAI_DIR="${PROJECT_SOURCE_DIR}/tests/data/movingai")

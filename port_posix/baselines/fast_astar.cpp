@@ -27,27 +27,30 @@ FastAStarResult FastAStar::search(const GridGraph& g, Cell start, Cell goal) {
   g_.assign(n, kUnreached);
   parent_.assign(n, kUnreached);
   if (!g.free(start) || !g.free(goal)) return result;
-  queue_.clear();
+  // f = g + h rises by at most a step plus the heuristic's change (no more
+  // than a step) per move: the ring needs twice the dearest step.
+  queue_.reset(2 * g.max_step_cost(), heuristic(start, goal));
   const std::uint32_t start_index = g.index(start), goal_index = g.index(goal);
   std::int64_t offset[8];
   for (int k = 0; k < 8; ++k) offset[k] = static_cast<std::int64_t>(kDirectionDy[k]) * g.width + kDirectionDx[k];
   g_[start_index] = 0;
   queue_.push(heuristic(start, goal), start_index);
   while (!queue_.empty()) {
-    const RadixHeap::Entry e = queue_.pop();
-    const Cell here = g.cell(e.value);
-    if (e.key != g_[e.value] + heuristic(here, goal)) continue;  // stale
+    std::uint32_t key = 0;
+    const std::uint32_t index = queue_.pop(key);
+    const Cell here = g.cell(index);
+    if (key != g_[index] + heuristic(here, goal)) continue;  // stale
     ++result.settled;
-    if (e.value == goal_index) break;
-    const std::uint8_t legal = g.legal[e.value];
-    const std::uint32_t here_cost = g.cost[e.value];
+    if (index == goal_index) break;
+    const std::uint8_t legal = g.legal[index];
+    const std::uint32_t here_cost = g.cost[index];
     for (int k = 0; k < 8; ++k) {
       if (!(legal & (1u << k))) continue;
-      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(e.value) + offset[k]);
-      const std::uint32_t cost = g_[e.value] + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
+      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(index) + offset[k]);
+      const std::uint32_t cost = g_[index] + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
       if (cost < g_[next]) {
         g_[next] = cost;
-        parent_[next] = e.value;
+        parent_[next] = index;
         queue_.push(cost + heuristic(Cell{here.x + kDirectionDx[k], here.y + kDirectionDy[k]}, goal), next);
       }
     }

@@ -1,6 +1,7 @@
-// A* with a fast queue: integer step costs (GridGraph) and a radix heap,
-// whose keys f = g + h never decrease because the octile heuristic (open
-// space's step costs, the cheapest there are) is consistent. The same
+// A* with a fast queue: integer step costs (GridGraph) and Dial's buckets
+// (bucket_queue.h), which need keys that never decrease: f = g + h does
+// not, because the octile heuristic (open space's step costs, the cheapest
+// there are) is consistent. The same
 // optimal costs as NavFnDijkstra from the other end, settling far fewer
 // cells. Host only.
 #pragma once
@@ -8,8 +9,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "port_posix/baselines/bucket_queue.h"
 #include "port_posix/baselines/grid_graph.h"
-#include "port_posix/baselines/radix_heap.h"
 
 namespace safepath::posix {
 
@@ -27,7 +28,7 @@ class FastAStar {
  private:
   std::vector<std::uint32_t> g_;
   std::vector<std::uint32_t> parent_;
-  RadixHeap queue_;
+  BucketQueue queue_;
 };
 
 }  // namespace safepath::posix

@@ -5,7 +5,7 @@
 
 namespace safepath::posix {
 
-GridGraph build_grid_graph(const GridMap& map, double ks, int dsafe) {
+GridGraph build_grid_graph(const GridMap& map, double ks, double dsafe_cells) {
   GridGraph g;
   g.width = map.width;
   g.height = map.height;
@@ -17,7 +17,7 @@ GridGraph build_grid_graph(const GridMap& map, double ks, int dsafe) {
   };
   // Squared distance to the nearest obstacle cell within dsafe (brute force
   // around each obstacle: set-up only).
-  const int reach = ks > 0.0 ? std::max(0, dsafe) : 0;
+  const int reach = ks > 0.0 && dsafe_cells > 0.0 ? static_cast<int>(std::ceil(dsafe_cells)) : 0;
   std::vector<int> nearest_sq(n, (reach + 1) * (reach + 1));
   for (int y = 0; y < map.height; ++y) {
     for (int x = 0; x < map.width; ++x) {
@@ -38,7 +38,7 @@ GridGraph build_grid_graph(const GridMap& map, double ks, int dsafe) {
       const std::size_t i = static_cast<std::size_t>(y) * map.width + x;
       if (g.cost[i] == 0) continue;
       const double d = std::sqrt(static_cast<double>(nearest_sq[i]));
-      if (reach > 0 && d <= reach) {
+      if (reach > 0 && d < dsafe_cells) {
         const double multiplier = std::min(1.0 + ks / d, 200.0);  // 16 bits hold it
         g.cost[i] = static_cast<std::uint16_t>(std::lround(multiplier * GridGraph::kUnitCost));
       }

@@ -1,7 +1,7 @@
 // The 8-connected grid the baselines search, built once per map outside
 // their timed part (as a costmap is for ROS's planners): each free cell's
 // legal moves (no corner cutting, the HNN planner's rule) and its cost
-// multiplier, 1 in open space and 1 + ks / d within dsafe cells of an
+// multiplier, 1 in open space and 1 + ks / d closer than dsafe cells to an
 // obstacle (d: centre distance to the nearest obstacle cell, in cells),
 // the shape of the HNN's safety term. A step costs its length times the
 // mean of its two cells' multipliers, in integer units: 512 for a straight
@@ -30,6 +30,12 @@ struct GridGraph {
     return Cell{static_cast<std::int32_t>(i % static_cast<std::uint32_t>(width)),
                 static_cast<std::int32_t>(i / static_cast<std::uint32_t>(width))};
   }
+  // The dearest step: a diagonal between two of the dearest cells.
+  std::uint32_t max_step_cost() const {
+    std::uint32_t dearest = kUnitCost;
+    for (const std::uint16_t c : cost) dearest = c > dearest ? c : dearest;
+    return step_cost(dearest, dearest, true);
+  }
   bool free(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height && cost[index(c)] != 0; }
   // The cost of the step between cells a and b, straight or diagonal.
   static std::uint32_t step_cost(std::uint32_t cost_a, std::uint32_t cost_b, bool diagonal) {
@@ -39,7 +45,7 @@ struct GridGraph {
 };
 
 // ks = 0 (or dsafe = 0): every free cell costs 1, the shortest path.
-GridGraph build_grid_graph(const GridMap& map, double ks, int dsafe);
+GridGraph build_grid_graph(const GridMap& map, double ks, double dsafe_cells);
 
 // The octile length (cells) of a path.
 double octile_path_length(const std::vector<Cell>& path);

@@ -6,7 +6,7 @@ NavFnResult NavFnDijkstra::plan(const GridGraph& g, Cell start, Cell goal, bool 
   NavFnResult result;
   potential_.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), kUnreached);
   if (!g.free(start) || !g.free(goal)) return result;
-  queue_.clear();
+  queue_.reset(g.max_step_cost());
   const std::uint32_t goal_index = g.index(goal);
   const std::uint32_t start_index = g.index(start);
   potential_[goal_index] = 0;
@@ -16,16 +16,17 @@ NavFnResult NavFnDijkstra::plan(const GridGraph& g, Cell start, Cell goal, bool 
   std::int64_t offset[8];
   for (int k = 0; k < 8; ++k) offset[k] = static_cast<std::int64_t>(kDirectionDy[k]) * g.width + kDirectionDx[k];
   while (!queue_.empty()) {
-    const RadixHeap::Entry e = queue_.pop();
-    if (e.key != potential_[e.value]) continue;  // a stale entry: settled with a smaller key
+    std::uint32_t here_key = 0;
+    const std::uint32_t here = queue_.pop(here_key);
+    if (here_key != potential_[here]) continue;  // a stale entry: settled with a smaller key
     ++result.settled;
-    if (stop_at_start && e.value == start_index) break;
-    const std::uint8_t legal = g.legal[e.value];
-    const std::uint32_t here_cost = g.cost[e.value];
+    if (stop_at_start && here == start_index) break;
+    const std::uint8_t legal = g.legal[here];
+    const std::uint32_t here_cost = g.cost[here];
     for (int k = 0; k < 8; ++k) {
       if (!(legal & (1u << k))) continue;
-      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(e.value) + offset[k]);
-      const std::uint32_t key = e.key + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
+      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(here) + offset[k]);
+      const std::uint32_t key = here_key + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
       if (key < potential_[next]) {
         potential_[next] = key;
         queue_.push(key, next);

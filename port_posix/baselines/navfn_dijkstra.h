@@ -2,7 +2,8 @@
 // navfn computes one (the classic ROS global planner: the whole costmap's
 // potential from the goal, then the path down its gradient), here over the
 // same 8-connected grid and step costs as the other baselines (GridGraph)
-// with an exact radix-heap queue instead of navfn's threshold buckets.
+// with Dial's exact buckets (one per integer key) instead of navfn's
+// threshold buckets (one per cost band, settled in any order within it).
 // Full propagation fills every reachable cell, what a navigation function
 // is for (any start); stop-at-start ends when the start is settled. Host only.
 #pragma once
@@ -10,8 +11,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "port_posix/baselines/bucket_queue.h"
 #include "port_posix/baselines/grid_graph.h"
-#include "port_posix/baselines/radix_heap.h"
 
 namespace safepath::posix {
 
@@ -34,7 +35,7 @@ class NavFnDijkstra {
  private:
   // Kept between plans so repeated runs measure the search, not allocation.
   std::vector<std::uint32_t> potential_;
-  RadixHeap queue_;
+  BucketQueue queue_;
 };
 
 }  // namespace safepath::posix

@@ -1,4 +1,4 @@
-// The bench's baselines: the radix heap pops in key order, the navigation
+// The bench's baselines: the bucket queue pops in key order, the navigation
 // function and the fast A* find the same optimal costs (and ks = 0 lengths
 // equal an octile Dijkstra's), along legal moves, and report no path when
 // there is none.
@@ -7,9 +7,9 @@
 #include <random>
 
 #include "port_posix/baselines/astar.h"
+#include "port_posix/baselines/bucket_queue.h"
 #include "port_posix/baselines/fast_astar.h"
 #include "port_posix/baselines/navfn_dijkstra.h"
-#include "port_posix/baselines/radix_heap.h"
 #include "port_posix/maps/map_generators.h"
 #include "tests/support/catch.h"
 #include "tests/support/oracle.h"
@@ -17,27 +17,30 @@
 using namespace safepath;
 using namespace safepath::posix;
 
-TEST_CASE("the radix heap pops monotone keys in order, like a binary heap", "[baselines]") {
+TEST_CASE("the bucket queue pops keys in order, like a binary heap", "[baselines]") {
   std::mt19937 rng(7);
-  for (int round = 0; round < 20; ++round) {
-    RadixHeap radix;
-    std::priority_queue<std::uint32_t, std::vector<std::uint32_t>, std::greater<>> reference;
+  for (const std::uint32_t max_step : {1u, 7u, 724u, 5000u}) {
+    BucketQueue buckets;
+    buckets.reset(max_step);
+    std::priority_queue<std::pair<std::uint32_t, std::uint32_t>, std::vector<std::pair<std::uint32_t, std::uint32_t>>,
+                        std::greater<>>
+        reference;
     std::uint32_t last = 0;
-    for (int op = 0; op < 2000; ++op) {
-      const bool push = reference.empty() || rng() % 3 != 0;
-      if (push) {
-        // Keys at or above the last popped one, from tiny to large steps.
-        const auto key = static_cast<std::uint32_t>(last + (rng() % 4 == 0 ? rng() % 1000000u : rng() % 8u));
-        radix.push(key, key);
-        reference.push(key);
+    std::uint32_t next_cell = 0;
+    for (int op = 0; op < 5000; ++op) {
+      if (reference.empty() || rng() % 3 != 0) {
+        // Keys within max_step of the last one taken, as Dijkstra pushes them.
+        const auto key = static_cast<std::uint32_t>(last + rng() % (max_step + 1));
+        buckets.push(key, next_cell);
+        reference.push({key, next_cell++});
       } else {
-        const RadixHeap::Entry e = radix.pop();
-        REQUIRE(e.key == reference.top());
-        CHECK(e.value == e.key);
+        std::uint32_t key = 0;
+        (void)buckets.pop(key);
+        REQUIRE(key == reference.top().first);
         reference.pop();
-        last = e.key;
+        last = key;
       }
-      REQUIRE(radix.size() == reference.size());
+      REQUIRE(buckets.empty() == reference.empty());
     }
   }
 }
