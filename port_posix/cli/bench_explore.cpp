@@ -68,6 +68,8 @@ RunSummary run_dstar(const World& w, const std::vector<double>& clearance, const
   return summarise(explore(w.map, clearance, w.start, w.goal, agent, settings, [](const DecisionView&) {}));
 }
 
+constexpr double kPeriodUs = 100000.0;  // the robot's 0.1 s decision period
+
 void put(JsonWriter& j, const char* name, const RunSummary& s) {
   j.key(name).begin_object();
   j.key("status").value(s.status);
@@ -76,6 +78,9 @@ void put(JsonWriter& j, const char* name, const RunSummary& s) {
   j.key("min_clearance").value(s.min_clearance, 3);
   j.key("replan_us_median").value(s.replan_us_median, 1);
   j.key("replan_us_max").value(s.replan_us_max, 1);
+  // The share of the 0.1 s control period one decision takes on this host.
+  j.key("period_share_median").value(s.replan_us_median / kPeriodUs, 5);
+  j.key("period_share_max").value(s.replan_us_max / kPeriodUs, 5);
   j.key("collisions").value(s.collisions);
   j.end_object();
 }
@@ -103,8 +108,8 @@ int run_bench_explore(bool json, bool include_large) {
   if (include_large) worlds.push_back(make_world("clutter500", random_rectangles_map(500, 500, 900, 14, 6)));
   ExploreSettings settings;  // radius 10, line of sight, one leg
   if (!json) {
-    std::printf("%-11s %-12s %-11s %9s %9s %9s %12s %12s\n", "world", "planner", "status", "decisions", "length",
-                "min_clear", "replan_med_us", "replan_max_us");
+    std::printf("%-11s %-12s %-11s %9s %9s %9s %12s %12s %9s %9s\n", "world", "planner", "status", "decisions",
+                "length", "min_clear", "replan_med_us", "replan_max_us", "med/0.1s", "max/0.1s");
   }
   int exit_code = kExitOk;
   for (const World& w : worlds) {
@@ -136,8 +141,9 @@ int run_bench_explore(bool json, bool include_large) {
       const std::pair<const char*, const RunSummary*> rows[] = {
           {"hnn ks=5", &hnn}, {"hnn ks=0", &shortest}, {"hnn bound=4", &bounded}, {"d*lite", &dstar}};
       for (const auto& [label, s] : rows) {
-        std::printf("%-11s %-12s %-11s %9zu %9.1f %9.2f %12.0f %12.0f\n", w.name.c_str(), label, s->status.c_str(),
-                    s->decisions, s->length, s->min_clearance, s->replan_us_median, s->replan_us_max);
+        std::printf("%-11s %-12s %-11s %9zu %9.1f %9.2f %12.0f %12.0f %8.2f%% %8.2f%%\n", w.name.c_str(), label,
+                    s->status.c_str(), s->decisions, s->length, s->min_clearance, s->replan_us_median, s->replan_us_max,
+                    100.0 * s->replan_us_median / kPeriodUs, 100.0 * s->replan_us_max / kPeriodUs);
       }
     }
   }
