@@ -2,7 +2,11 @@
 // few compiled capacities and picks the smallest that holds the map.
 #pragma once
 
+#include <sys/mman.h>
+
+#include <cstdlib>
 #include <memory>
+#include <new>
 #include <type_traits>
 
 #include "core/plan/planner.h"
@@ -47,13 +51,43 @@ void load_obstacles(P& planner, const GridMap& map) {
   }
 }
 
+// Heap storage for one large object, aligned to 2 MiB and offered to the
+// kernel for transparent huge pages (madvise; the kernel may decline): a
+// 512 x 512 planner spans 5.5 MB, which 4 KiB pages map with about 1,400
+// TLB entries and huge pages with 3, and a 2 MiB-aligned start makes the
+// placement, and so the timing, the same in every process.
+template <typename T>
+class HugePageBox {
+ public:
+  HugePageBox() {
+    constexpr std::size_t kHuge = std::size_t{2} << 20;
+    bytes_ = (sizeof(T) + kHuge - 1) / kHuge * kHuge;
+    memory_ = std::aligned_alloc(kHuge, bytes_);
+    if (!memory_) throw std::bad_alloc();
+    (void)::madvise(memory_, bytes_, MADV_HUGEPAGE);
+    object_ = new (memory_) T();
+  }
+  HugePageBox(const HugePageBox&) = delete;
+  HugePageBox& operator=(const HugePageBox&) = delete;
+  ~HugePageBox() {
+    object_->~T();
+    std::free(memory_);
+  }
+  T& operator*() { return *object_; }
+
+ private:
+  void* memory_ = nullptr;
+  std::size_t bytes_ = 0;
+  T* object_ = nullptr;
+};
+
 // Calls fn(planner) with a heap-placed planner of the smallest capacity
 // that holds a width x height map (the caller checked it fits).
 template <typename Fn>
 auto with_planner_for(int width, int height, Fn&& fn) {
   return with_capacity_for(width, height, [&](auto capacity) {
     constexpr int kCells = decltype(capacity)::value;
-    auto planner = std::make_unique<Planner<kCells, kCells>>();
+    HugePageBox<Planner<kCells, kCells>> planner;
     return fn(*planner);
   });
 }
