@@ -328,6 +328,45 @@ void check_goal_change() {
   print("\ngoal_change_instructions: ");
   print_number(total);
   print("\n");
+
+  // A large map edit on the way back: the navigator's forgetting (a search
+  // that failed clears what was mapped within 1 m, then 2 m, ...) here
+  // clears every obstacle within 2 m of the robot, and the next decision
+  // redoes the EDT window, the BFS and a cold field. Measured after a few
+  // decisions on the way back, with the robot where it started them.
+  for (int decision = 0; decision < 4; ++decision) (void)g_planner.plan(there, back, config.budget);
+  std::size_t cleared = 0;
+  for (int y = there.y - 20; y <= there.y + 20; ++y) {
+    for (int x = there.x - 20; x <= there.x + 20; ++x) {
+      const int i = y * firmware::kMapCells + x;
+      const bool inside = x >= 0 && y >= 0 && x < firmware::kMapCells && y < firmware::kMapCells;
+      if (!inside || (x - there.x) * (x - there.x) + (y - there.y) * (y - there.y) > 400) continue;
+      if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
+        (void)g_planner.set_obstacle(Cell{x, y}, false);
+        ++cleared;
+      }
+    }
+  }
+  std::uint64_t edit_phases[4] = {0, 0, 0, 0};
+  instruction_counter_start();
+  const PlanStatus edit_status = g_planner.plan(there, back, config.budget, [&](PlanPhase phase) {
+    edit_phases[static_cast<std::size_t>(phase)] = instructions_elapsed();
+    instruction_counter_start();
+  });
+  if (edit_status != PlanStatus::ok && edit_status != PlanStatus::path_too_long) fail("map edit", "the way back", 0);
+  print("phase map_edit_office_instructions: ");
+  print_number(cleared);
+  print(" obstacle cells cleared within 2 m, map ");
+  print_number(edit_phases[0]);
+  print(", cdt+reset ");
+  print_number(edit_phases[1]);
+  print(", sweeps ");
+  print_number(edit_phases[2]);
+  print(", path ");
+  print_number(edit_phases[3]);
+  print("\nmap_edit_instructions: ");
+  print_number(edit_phases[0] + edit_phases[1] + edit_phases[2] + edit_phases[3]);
+  print("\n");
 }
 
 }  // namespace
