@@ -6,7 +6,7 @@
 # tests/fuzz/corpus/fuzz_client (add a scratch directory first to keep what
 # it finds out of the repository).
 set(SAFEPATH_FUZZ_SECONDS 30 CACHE STRING "Seconds each fuzz harness runs under ctest")
-foreach(harness fuzz_packet_parser fuzz_client fuzz_sim fuzz_firmware_tick fuzz_map_loader)
+foreach(harness fuzz_packet_parser fuzz_client fuzz_sim fuzz_firmware_tick fuzz_map_loader fuzz_mission)
   add_executable(${harness} ${harness}.cpp)
   target_link_libraries(${harness} PRIVATE safepath_posix)
   target_compile_options(${harness} PRIVATE ${SAFEPATH_WARNINGS})
