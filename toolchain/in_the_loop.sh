@@ -99,12 +99,14 @@ if [ -n "$log_dir" ]; then
 else
   work="$(mktemp -d)"
 fi
-sim_pid=""
+sim_pid="" qemu_pid="" view_pid=""
 cleanup() {
-  [ -n "$sim_pid" ] && kill "$sim_pid" 2>/dev/null
+  # timeout passes the signal on to QEMU.
+  for pid in $qemu_pid $view_pid $sim_pid; do kill "$pid" 2>/dev/null; done
   [ -n "$log_dir" ] || rm -rf "$work"
 }
 trap cleanup EXIT
+trap 'exit 130' INT TERM  # stopped by hand or by a time-out: still stop both
 
 world_args=()
 [ -n "$world" ] && world_args=(--world "$world")
@@ -128,8 +130,16 @@ echo "in the loop ($label): world ${world:-the bundled office}, $start -> $goal,
 mission="--start $start --goal $goal --legs $legs --leg-time $leg_time"
 timeout --kill-after=5 "$timeout_s" "$qemu" -M "$machine" -display none -monitor none \
   -serial "tcp:127.0.0.1:$port" -chardev stdio,id=sh0 -semihosting-config enable=on,target=native,chardev=sh0 \
-  -icount shift=0 -kernel "$firmware" -append "$mission" 2>&1 | tee "$work/firmware.log" | grep --line-buffered -v ": link \|: state "
-firmware_rc=${PIPESTATUS[0]}
+  -icount shift=0 -kernel "$firmware" -append "$mission" >"$work/firmware.log" 2>&1 &
+qemu_pid=$!
+# The firmware's lines as they come, without the state changes.
+tail --pid="$qemu_pid" -n +1 -f "$work/firmware.log" | grep --line-buffered -v ": link \|: state " &
+view_pid=$!
+wait "$qemu_pid"
+firmware_rc=$?
+qemu_pid=""
+wait "$view_pid" 2>/dev/null
+view_pid=""
 # The simulator ends its session on the firmware's CLOSE (--once); give it
 # a few seconds, then stop it.
 for _ in $(seq 1 100); do
