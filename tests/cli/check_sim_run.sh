@@ -1,7 +1,8 @@
 #!/bin/sh
 # safepath sim on a free loopback port, safepath run against it over TCP to a
 # nearby goal in real time, then SIGTERM: the run reaches the goal with no
-# overrun and the simulator stops cleanly.
+# overrun, the simulator's session line says it touched nothing, and the
+# simulator stops cleanly.
 set -u
 safepath=$1; dir=$(mktemp -d)
 "$safepath" sim --listen 127.0.0.1:0 >"$dir/sim.log" 2>&1 &
@@ -17,6 +18,8 @@ head -1 "$dir/run.csv" | grep -q "time_s,x_m,y_m,heading_deg,cmd_mm_s,cmd_deg_s,
 kill -TERM $sim
 wait $sim || { echo "sim exited non-zero"; status=1; }
 grep -q "stopped" "$dir/sim.log" || { echo "sim did not stop cleanly"; status=1; }
+grep -q "^safepath sim: session time_s [0-9.]* distance_m [0-9.]* contacts 0 min_clearance_m [0-9.]* cell [0-9]*,[0-9]*$" "$dir/sim.log" ||
+  { echo "no session line with 0 contacts"; status=1; }
 [ $status -eq 0 ] || { cat "$dir/sim.log" "$dir/run.err"; }
 rm -rf "$dir"
 exit $status
