@@ -37,14 +37,15 @@ using FirmwareLoopFor = app::FirmwareLoop<FirmwareNavigatorFor<Memory>, Firmware
 using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;
 using FirmwareLoop = FirmwareLoopFor<kFirmwareMemory>;
 
-// The navigator's settings on the microcontrollers: the defaults, but the
-// paper's network (ku = 0): the firmware planner is built without the
-// unknown-space weights (Planner's UnknownCost), whose second coefficient
-// half read by each cell's proven bit cost the M4F's
-// first plan on an unknown office 2.49 M instructions with ku = 1 (the
-// potential decays twice as fast, so twice the page seams) and 2.14 M
-// with ku = 0, over the 2 M budget (README, "The way back"). The host
-// keeps ku = 1.
+// The navigator's settings on the microcontrollers: the defaults, but
+//  - the paper's network (ku = 0): the firmware planner is built without
+//    the unknown-space weights (Planner's UnknownCost), whose second
+//    coefficient half read by each cell's proven bit cost the M4F's first
+//    plan on an unknown office 2.49 M instructions with ku = 1 (README,
+//    "The way back"); the host keeps ku = 1;
+//  - one sweep per decision (the host keeps the paper's 2): the field is
+//    kept between ticks and has no local maxima after one sweep, and it
+//    brought the worst tick within budget on both cores (README, "Budgets").
 inline NavigatorConfig firmware_navigator_config() {
   NavigatorConfig config;
   config.hnn.ku = 0.0;

@@ -154,7 +154,6 @@ class MissionProgress {
   // The first leg's goal (the caller sets it on the navigator).
   Cell begin(const MissionSpec& spec, std::uint64_t now_us) {
     spec_ = spec;
-    leg_ = 0;
     reached_ = 0;
     end_ = MissionEnd::running;
     leg_start_us_ = now_us;
@@ -180,10 +179,9 @@ class MissionProgress {
         end_ = MissionEnd::completed;
         return out;
       }
-      leg_ = reached_;
       leg_start_us_ = now_us;
       out.new_goal = true;
-      out.goal = goal_of(leg_);
+      out.goal = goal_of(reached_);  // the next leg's
       return out;
     }
     if (state == NavigatorState::no_path) {
@@ -199,14 +197,12 @@ class MissionProgress {
   MissionEnd end() const { return end_; }
   bool running() const { return end_ == MissionEnd::running; }
   int legs_reached() const { return reached_; }
-  int leg() const { return leg_; }
   // The time leg k took (k < legs_reached()).
   std::uint64_t leg_time_us(int k) const { return k >= 0 && k < reached_ && k < kMaxLegs ? leg_time_us_[k] : 0; }
   Cell goal_of(int leg) const { return leg % 2 == 0 ? spec_.goal : spec_.start; }
 
  private:
   MissionSpec spec_{};
-  int leg_ = 0;
   int reached_ = 0;
   MissionEnd end_ = MissionEnd::running;
   std::uint64_t leg_start_us_ = 0;

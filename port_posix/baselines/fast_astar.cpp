@@ -29,10 +29,8 @@ FastAStarResult FastAStar::search(const GridGraph& g, Cell start, Cell goal) {
   if (!g.free(start) || !g.free(goal)) return result;
   // f = g + h rises by at most a step plus the heuristic's change (no more
   // than a step) per move: the ring needs twice the dearest step.
-  queue_.reset(2 * g.max_step_cost(), heuristic(start, goal));
+  queue_.reset(2 * g.max_step, heuristic(start, goal));
   const std::uint32_t start_index = g.index(start), goal_index = g.index(goal);
-  std::int64_t offset[8];
-  for (int k = 0; k < 8; ++k) offset[k] = static_cast<std::int64_t>(kDirectionDy[k]) * g.width + kDirectionDx[k];
   g_[start_index] = 0;
   queue_.push(heuristic(start, goal), start_index);
   while (!queue_.empty()) {
@@ -46,7 +44,7 @@ FastAStarResult FastAStar::search(const GridGraph& g, Cell start, Cell goal) {
     const std::uint32_t here_cost = g.cost[index];
     for (int k = 0; k < 8; ++k) {
       if (!(legal & (1u << k))) continue;
-      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(index) + offset[k]);
+      const auto next = g.neighbour(index, k);
       const std::uint32_t cost = g_[index] + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
       if (cost < g_[next]) {
         g_[next] = cost;

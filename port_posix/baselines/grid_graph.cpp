@@ -52,6 +52,10 @@ GridGraph build_grid_graph(const GridMap& map, double ks, double dsafe_cells) {
       g.legal[i] = moves;
     }
   }
+  std::uint32_t dearest = GridGraph::kUnitCost;
+  for (const std::uint16_t c : g.cost) dearest = c > dearest ? c : dearest;
+  g.max_step = GridGraph::step_cost(dearest, dearest, true);
+  for (int k = 0; k < 8; ++k) g.offset[k] = static_cast<std::int64_t>(kDirectionDy[k]) * map.width + kDirectionDx[k];
   return g;
 }
 

@@ -30,12 +30,13 @@ struct GridGraph {
     return Cell{static_cast<std::int32_t>(i % static_cast<std::uint32_t>(width)),
                 static_cast<std::int32_t>(i / static_cast<std::uint32_t>(width))};
   }
-  // The dearest step: a diagonal between two of the dearest cells.
-  std::uint32_t max_step_cost() const {
-    std::uint32_t dearest = kUnitCost;
-    for (const std::uint16_t c : cost) dearest = c > dearest ? c : dearest;
-    return step_cost(dearest, dearest, true);
+  std::uint32_t max_step = 0;  // the dearest step: a diagonal between two of the dearest cells
+  // The index of the neighbour in direction k (kDirectionDx/Dy) of cell i;
+  // only for a move the legal bits allow, which keeps it inside the map.
+  std::uint32_t neighbour(std::uint32_t i, int k) const {
+    return static_cast<std::uint32_t>(static_cast<std::int64_t>(i) + offset[k]);
   }
+  std::int64_t offset[8] = {};  // row-major index steps of the 8 directions
   bool free(Cell c) const { return c.x >= 0 && c.y >= 0 && c.x < width && c.y < height && cost[index(c)] != 0; }
   // The cost of the step between cells a and b, straight or diagonal.
   static std::uint32_t step_cost(std::uint32_t cost_a, std::uint32_t cost_b, bool diagonal) {

@@ -6,15 +6,11 @@ NavFnResult NavFnDijkstra::plan(const GridGraph& g, Cell start, Cell goal, bool 
   NavFnResult result;
   potential_.assign(static_cast<std::size_t>(g.width) * static_cast<std::size_t>(g.height), kUnreached);
   if (!g.free(start) || !g.free(goal)) return result;
-  queue_.reset(g.max_step_cost());
+  queue_.reset(g.max_step);
   const std::uint32_t goal_index = g.index(goal);
   const std::uint32_t start_index = g.index(start);
   potential_[goal_index] = 0;
   queue_.push(0, goal_index);
-  // Direction offsets in the row-major index (the legal bits keep every
-  // move inside the map).
-  std::int64_t offset[8];
-  for (int k = 0; k < 8; ++k) offset[k] = static_cast<std::int64_t>(kDirectionDy[k]) * g.width + kDirectionDx[k];
   while (!queue_.empty()) {
     std::uint32_t here_key = 0;
     const std::uint32_t here = queue_.pop(here_key);
@@ -25,7 +21,7 @@ NavFnResult NavFnDijkstra::plan(const GridGraph& g, Cell start, Cell goal, bool 
     const std::uint32_t here_cost = g.cost[here];
     for (int k = 0; k < 8; ++k) {
       if (!(legal & (1u << k))) continue;
-      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(here) + offset[k]);
+      const auto next = g.neighbour(here, k);
       const std::uint32_t key = here_key + GridGraph::step_cost(here_cost, g.cost[next], k >= 4);
       if (key < potential_[next]) {
         potential_[next] = key;
@@ -45,7 +41,7 @@ NavFnResult NavFnDijkstra::plan(const GridGraph& g, Cell start, Cell goal, bool 
     std::uint32_t best = here, best_key = kUnreached;
     for (int k = 0; k < 8; ++k) {
       if (!(g.legal[here] & (1u << k))) continue;
-      const auto next = static_cast<std::uint32_t>(static_cast<std::int64_t>(here) + offset[k]);
+      const auto next = g.neighbour(here, k);
       if (potential_[next] == kUnreached) continue;
       const std::uint32_t key = potential_[next] + GridGraph::step_cost(g.cost[here], g.cost[next], k >= 4);
       if (key < best_key) {

@@ -103,7 +103,6 @@ BenchResult bench_on(P& planner, const BenchCase& c, const HnnParams& params, in
   std::vector<double> replan, no_edt, edt, cdt, sweeps, path, sweep_ns, navfn_full, navfn_start, buckets, binary;
   TimedPlan last;
   NavFnResult nf;
-  FastAStarResult fa;
   AStarResult a;
   for (int i = 0; i < repetitions; ++i) {
     planner.force_full_replan();
@@ -130,7 +129,7 @@ BenchResult bench_on(P& planner, const BenchCase& c, const HnnParams& params, in
     (void)navfn.plan(graph, c.start, c.goal, true);
     navfn_start.push_back(ms_since(t0));
     t0 = Clock::now();
-    fa = fast_astar.search(graph, c.start, c.goal);
+    (void)fast_astar.search(graph, c.start, c.goal);
     buckets.push_back(ms_since(t0));
     t0 = Clock::now();
     a = astar.search(c.map, c.start, c.goal);
@@ -155,7 +154,6 @@ BenchResult bench_on(P& planner, const BenchCase& c, const HnnParams& params, in
   r.navfn_to_start_ms = spread_of(navfn_start);
   r.astar_buckets_ms = spread_of(buckets);
   r.astar_ms = spread_of(binary);
-  (void)fa;
   return r;
 }
 

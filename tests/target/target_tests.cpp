@@ -68,16 +68,20 @@ constexpr std::size_t kTickCount = sizeof(golden::kTicks) / sizeof(golden::kTick
 // ---- 1. planner ------------------------------------------------------------
 firmware::FirmwarePlanner g_planner;
 
+// The planner's map: exactly the case's world.
+bool blocked_in(const target::PlannerCase& pc, int i) { return (pc.blocked_bits[i / 8] & (1u << (i % 8))) != 0; }
+void load_world(const target::PlannerCase& pc) {
+  g_planner.clear_map();
+  for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
+    if (blocked_in(pc, i)) (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
+  }
+}
+
 void check_planner() {
   std::uint64_t total = 0;
   for (std::size_t c = 0; c < sizeof(golden::kPlannerCases) / sizeof(golden::kPlannerCases[0]); ++c) {
     const target::PlannerCase& pc = golden::kPlannerCases[c];
-    g_planner.clear_map();
-    for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
-      if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
-        (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
-      }
-    }
+    load_world(pc);
     SweepBudget budget;
     budget.sweeps = pc.sweeps;
     budget.until_converged = pc.sweeps == 0;
@@ -110,12 +114,7 @@ void check_planner() {
   }
   // The first world again, phase by phase (a full replan).
   const target::PlannerCase& pc = golden::kPlannerCases[0];
-  g_planner.clear_map();
-  for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
-    if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
-      (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
-    }
-  }
+  load_world(pc);
   // Each phase's count from the end of the one before (the observer's own
   // few instructions included).
   std::uint64_t phase_instructions[4] = {0, 0, 0, 0};
@@ -292,12 +291,7 @@ void check_goal_change() {
   const NavigatorConfig config = firmware::firmware_navigator_config();
   const target::PlannerCase& pc = golden::kPlannerCases[0];
   if (g_planner.set_params(navigator_planner_params(config)) != ParamCheck::ok) fail("goal change", "parameters", 0);
-  g_planner.clear_map();
-  for (int i = 0; i < firmware::kMapCells * firmware::kMapCells; ++i) {
-    if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
-      (void)g_planner.set_obstacle(Cell{i % firmware::kMapCells, i / firmware::kMapCells}, true);
-    }
-  }
+  load_world(pc);
   g_planner.commit_map_edits();
   const Cell there = golden::kRunGoal;
   const Cell back = firmware::kFirmwareStart;
@@ -341,7 +335,7 @@ void check_goal_change() {
       const int i = y * firmware::kMapCells + x;
       const bool inside = x >= 0 && y >= 0 && x < firmware::kMapCells && y < firmware::kMapCells;
       if (!inside || (x - there.x) * (x - there.x) + (y - there.y) * (y - there.y) > 400) continue;
-      if (pc.blocked_bits[i / 8] & (1u << (i % 8))) {
+      if (blocked_in(pc, i)) {
         (void)g_planner.set_obstacle(Cell{x, y}, false);
         ++cleared;
       }
