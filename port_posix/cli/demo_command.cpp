@@ -31,10 +31,7 @@ void print_demo_help(std::FILE* out) {
                "  --start X,Y        start cell S (default 5,5)\n"
                "  --goal X,Y         goal cell G (default 88,78)\n"
                "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as possible)\n"
-               "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default "
-               "50)\n" SAFEPATH_FIRMWARE_CONFIG_HELP
-               "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
-               "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
+               SAFEPATH_ROBOT_OPTIONS_HELP SAFEPATH_FIRMWARE_CONFIG_HELP
                "  --himm-threshold T HIMM certainty from which a cell is an obstacle (default 8)\n"
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"
@@ -85,14 +82,8 @@ int run_demo_command(int argc, char** argv) {
       }
     } else if (option == "--firmware-config") {
       // applied before the loop
-    } else if (option == "--margin-to-surface") {
-      options.navigator.margin_to_surface = true;
-    } else if (option == "--margin-mm") {
-      if (!args.value_of(option, value)) break;
-      if (!parse_double(value, options.navigator.clearance_margin_mm) || options.navigator.clearance_margin_mm < 0 ||
-          options.navigator.clearance_margin_mm > 500) {
-        args.fail("--margin-mm needs 0 to 500");
-      }
+    } else if (parse_robot_option(option, args, options.navigator)) {
+      // consumed
     } else if (option == "--himm-threshold") {
       unsigned long t = 0;
       if (!args.value_of(option, value)) break;

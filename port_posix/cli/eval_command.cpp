@@ -36,9 +36,7 @@ void print_eval_help(std::FILE* out) {
       "  --suite-seed N     other generated worlds and pairs by the same rule (default 1,\n"
       "                     the fixed suite): a holdout for independent checks\n"
       "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
-      "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n" SAFEPATH_FIRMWARE_CONFIG_HELP
-      "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"
-      "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n"
+      SAFEPATH_ROBOT_OPTIONS_HELP SAFEPATH_FIRMWARE_CONFIG_HELP
       "  --jobs N           runs in parallel (default: the number of cores)\n"
       "  --json             one JSON object: every run and the summary\n"
       "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"
@@ -102,13 +100,8 @@ int run_eval_command(int argc, char** argv) {
       options.jobs = static_cast<unsigned>(n);
     } else if (option == "--firmware-config") {
       // applied before the loop
-    } else if (option == "--margin-to-surface") {
-      options.experiment.navigator.margin_to_surface = true;
-    } else if (option == "--margin-mm") {
-      double margin = 0;
-      if (!args.value_of(option, value)) break;
-      if (!parse_double(value, margin) || margin < 0 || margin > 500) args.fail("--margin-mm needs 0 to 500");
-      options.experiment.navigator.clearance_margin_mm = margin;
+    } else if (parse_robot_option(option, args, options.experiment.navigator)) {
+      // consumed
     } else if (option == "--sonar-faults") {
       options.experiment.sonar_faults = true;
     } else if (option == "--json") {

@@ -82,4 +82,29 @@ bool wants_firmware_config(int argc, char** argv, int first) {
   return false;
 }
 
+bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator) {
+  std::string value;
+  double millimetres = 0;
+  if (option == "--margin-to-surface") {
+    navigator.margin_to_surface = true;
+  } else if (option == "--margin-mm") {
+    if (!args.value_of(option, value)) return true;
+    if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {
+      args.fail("--margin-mm needs 0 to 500");
+      return true;
+    }
+    navigator.clearance_margin_mm = millimetres;
+  } else if (option == "--guard-mm") {
+    if (!args.value_of(option, value)) return true;
+    if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {
+      args.fail("--guard-mm needs 0 to 500");
+      return true;
+    }
+    navigator.guard.guard_margin_mm = millimetres;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace safepath::posix

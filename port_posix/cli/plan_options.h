@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/nav/navigator.h"
 #include "core/plan/hnn_params.h"
 #include "core/plan/planner.h"
 #include "port_posix/cli/arguments.h"
@@ -42,5 +43,15 @@ bool wants_firmware_config(int argc, char** argv, int first);
 #define SAFEPATH_FIRMWARE_CONFIG_HELP                                                    \
   "  --firmware-config  the microcontroller images' navigator settings (ku 0, 1 sweep\n" \
   "                     per decision: core/app/firmware_config.h) on the host's planner\n"
+
+// The robot's safety options, for the commands that drive it (demo, eval):
+// --margin-mm, --margin-to-surface, --guard-mm. True when `option` was one.
+bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator);
+#define SAFEPATH_ROBOT_OPTIONS_HELP                                                                      \
+  "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"           \
+  "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"                  \
+  "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n" \
+  "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"                   \
+  "                     (the proximity guard; default 35)\n"
 
 }  // namespace safepath::posix
