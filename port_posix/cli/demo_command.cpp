@@ -30,8 +30,8 @@ void print_demo_help(std::FILE* out) {
                "  --resolution M     metres per cell (default 0.1)\n"
                "  --start X,Y        start cell S (default 5,5)\n"
                "  --goal X,Y         goal cell G (default 88,78)\n"
-               "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as possible)\n"
-               SAFEPATH_ROBOT_OPTIONS_HELP SAFEPATH_FIRMWARE_CONFIG_HELP
+               "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as "
+               "possible)\n" SAFEPATH_ROBOT_OPTIONS_HELP SAFEPATH_FIRMWARE_CONFIG_HELP
                "  --himm-threshold T HIMM certainty from which a cell is an obstacle (default 8)\n"
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"

@@ -35,8 +35,8 @@ void print_eval_help(std::FILE* out) {
       "                     round robin over the families)\n"
       "  --suite-seed N     other generated worlds and pairs by the same rule (default 1,\n"
       "                     the fixed suite): a holdout for independent checks\n"
-      "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n"
-      SAFEPATH_ROBOT_OPTIONS_HELP SAFEPATH_FIRMWARE_CONFIG_HELP
+      "  --sonar-faults     harsher sonar: spurious short echoes, lost echoes, crosstalk\n" SAFEPATH_ROBOT_OPTIONS_HELP
+          SAFEPATH_FIRMWARE_CONFIG_HELP
       "  --jobs N           runs in parallel (default: the number of cores)\n"
       "  --json             one JSON object: every run and the summary\n"
       "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"

@@ -47,11 +47,11 @@ bool wants_firmware_config(int argc, char** argv, int first);
 // The robot's safety options, for the commands that drive it (demo, eval):
 // --margin-mm, --margin-to-surface, --guard-mm. True when `option` was one.
 bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator);
-#define SAFEPATH_ROBOT_OPTIONS_HELP                                                                      \
-  "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"           \
-  "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"                  \
+#define SAFEPATH_ROBOT_OPTIONS_HELP                                                                    \
+  "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"          \
+  "  --margin-to-surface the margin to the nearest point of each obstacle cell, not\n"                 \
   "                     its centre (safer, passages narrower: README, \"The closed-loop campaign\")\n" \
-  "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"                   \
+  "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"                  \
   "                     (the proximity guard; default 35)\n"
 
 }  // namespace safepath::posix
