@@ -2,6 +2,7 @@
 add_executable(safepath_tests
   core/app/test_firmware_loop.cpp
   core/app/test_mission.cpp
+  core/math/test_elementary.cpp
   core/plan/test_ext_float.cpp
   core/plan/test_distance_transform.cpp
   core/plan/test_cdt.cpp

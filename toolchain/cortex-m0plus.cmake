@@ -9,7 +9,11 @@ set(SAFEPATH_BOARD mps2)
 # Budgets of the size report (toolchain/size_report.cmake): the part's
 # clock and the worst navigator tick allowed, in instructions.
 set(SAFEPATH_CLOCK_MHZ 48)
-set(SAFEPATH_ENFORCE_FLASH OFF)  # the 64 KiB flash budget is the M4F part's
+# 64 KiB of flash, enforced since the core has its own elementary functions
+# (core/math/elementary.h: newlib's pow, log and trigonometry cost about
+# 9 KB here) and the firmware's one-time set-up is built for size
+# (gnu::cold in toolchain/firmware/main.cpp), 2026-12-18.
+set(SAFEPATH_ENFORCE_FLASH ON)
 # 4 M instructions: 83 ms at 48 MHz (one instruction per cycle), a sixth
 # of the 0.1 s period left for the rest. Met since the images sweep once
 # per decision (2026-12-18), so enforced, with the budget as the ceiling.

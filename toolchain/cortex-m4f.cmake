@@ -6,7 +6,7 @@ set(SAFEPATH_BOARD mps2)
 # Budgets of the size report (toolchain/size_report.cmake): the part's
 # clock and the worst navigator tick allowed, in instructions.
 set(SAFEPATH_CLOCK_MHZ 168)
-set(SAFEPATH_ENFORCE_FLASH ON)  # the 64 KiB flash budget is the M4F part's
+set(SAFEPATH_ENFORCE_FLASH ON)  # 64 KiB
 set(SAFEPATH_TICK_BUDGET 2000000)
 # Met since the paged-float potential (the budgets table has the figure), so
 # enforced. The regression ceiling, enforced too, is the 1.5 M the worst

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/math/elementary.h"
 #include "core/nav/grid_pose.h"
 
 namespace safepath {
@@ -37,12 +38,12 @@ struct FollowerCommand {
 inline FollowerCommand follow(const GridPose& pose, double target_x_m, double target_y_m, double goal_x_m,
                               double goal_y_m, double free_mm, const FollowerConfig& c) {
   FollowerCommand out;
-  const double to_goal = std::hypot(goal_x_m - pose.x_m, goal_y_m - pose.y_m);
+  const double to_goal = math::hypot(goal_x_m - pose.x_m, goal_y_m - pose.y_m);
   if (to_goal <= c.goal_tolerance_m) {
     out.arrived = true;
     return out;
   }
-  const double bearing = std::atan2(target_y_m - pose.y_m, target_x_m - pose.x_m);
+  const double bearing = math::atan2(target_y_m - pose.y_m, target_x_m - pose.x_m);
   const double error = wrap_angle(bearing - pose.heading_rad);  // > 0: target towards +y (to the robot's right)
   double turn_deg_s = ccw_deg_s_from_map_rad_s(c.turn_gain_per_s * error);
   if (turn_deg_s > c.max_turn_deg_s) turn_deg_s = c.max_turn_deg_s;
@@ -56,7 +57,7 @@ inline FollowerCommand follow(const GridPose& pose, double target_x_m, double ta
     speed = c.free_distance_gain_per_s * (free_mm - c.stop_margin_mm);
     const double near_goal = c.goal_slowdown_gain_per_s * to_goal * 1000.0;
     if (speed > near_goal) speed = near_goal;
-    speed *= std::cos(error);  // less forward speed while still turning
+    speed *= math::cos(error);  // less forward speed while still turning
     if (speed > c.max_speed_mm_s) speed = c.max_speed_mm_s;
     if (speed < 0.0) speed = 0.0;
   }

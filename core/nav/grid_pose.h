@@ -17,6 +17,7 @@
 
 #include <cmath>
 
+#include "core/math/elementary.h"
 #include "core/plan/grid.h"
 
 namespace safepath {
@@ -51,8 +52,9 @@ inline double wrap_angle(double a) {
 
 // origin: the map pose at which odometry was (0, 0, 0).
 inline GridPose from_odometry(const GridPose& origin, double x_mm, double y_mm, double theta_deg) {
-  const double c = std::cos(origin.heading_rad);
-  const double s = std::sin(origin.heading_rad);
+  const math::SinCos heading = math::sin_cos(origin.heading_rad);
+  const double c = heading.cos;
+  const double s = heading.sin;
   const double fx = x_mm * 1e-3;
   const double ly = y_mm * 1e-3;
   // Forward is (c, s); left is (s, -c) in a y-down frame.

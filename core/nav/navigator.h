@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/math/elementary.h"
 #include "core/nav/follower.h"
 #include "core/nav/grid_pose.h"
 #include "core/nav/occupancy_grid.h"
@@ -179,8 +180,9 @@ class Navigator {
     guard_.configure(config.guard, config.robot_radius_mm);
     for (int part = 0; part < 2; ++part) {
       const double flank = config_.beam_flank_rad * (part + 1) / 2.0;
-      flank_cos_[part] = std::cos(flank);
-      flank_sin_[part] = std::sin(flank);
+      const math::SinCos turn = math::sin_cos(flank);
+      flank_cos_[part] = turn.cos;
+      flank_sin_[part] = turn.sin;
     }
     const ParamCheck check = planner_.set_params(config_.hnn);
     reset_map();
@@ -284,7 +286,7 @@ class Navigator {
     // Driving consumes the free distance each disc last reported: until
     // its next reading (a reading lost on the link, a disc late in the
     // firing order) the space it vouched for shrinks by the distance driven.
-    const double driven_mm = std::hypot(pose_.x_m - last_pose_x_m_, pose_.y_m - last_pose_y_m_) * 1e3;
+    const double driven_mm = math::hypot(pose_.x_m - last_pose_x_m_, pose_.y_m - last_pose_y_m_) * 1e3;
     last_pose_x_m_ = pose_.x_m;
     last_pose_y_m_ = pose_.y_m;
     // A step longer than 1 m is a changed origin or an odometry reset, not driving.
@@ -354,8 +356,9 @@ class Navigator {
     for (std::size_t d = 0; d < in.mount_count && d < kMaxDiscs; ++d) {
       if (mount_cached_[d] && in.mounts[d].heading_deg == cached_heading_deg_[d]) continue;
       const double turn = in.mounts[d].heading_deg * kPiValue / 180.0;
-      mount_cos_[d] = std::cos(turn);
-      mount_sin_[d] = std::sin(turn);
+      const math::SinCos mount_turn = math::sin_cos(turn);
+      mount_cos_[d] = mount_turn.cos;
+      mount_sin_[d] = mount_turn.sin;
       cached_heading_deg_[d] = in.mounts[d].heading_deg;
       mount_cached_[d] = true;
     }

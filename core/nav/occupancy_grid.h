@@ -14,6 +14,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/math/elementary.h"
+
 namespace safepath {
 
 struct HimmConfig {
@@ -39,7 +41,10 @@ enum class Evidence : unsigned char { direct, weak };
 struct RayDirection {
   double dx = 1.0;
   double dy = 0.0;
-  static RayDirection of(double angle_rad) { return RayDirection{std::cos(angle_rad), std::sin(angle_rad)}; }
+  static RayDirection of(double angle_rad) {
+    const math::SinCos t = math::sin_cos(angle_rad);
+    return RayDirection{t.cos, t.sin};
+  }
   // This direction turned by the angle whose cosine and sine are given.
   RayDirection turned(double cos_turn, double sin_turn) const {
     return RayDirection{dx * cos_turn - dy * sin_turn, dx * sin_turn + dy * cos_turn};

@@ -26,6 +26,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/math/elementary.h"
 #include "core/nav/grid_pose.h"
 
 namespace safepath {
@@ -61,8 +62,9 @@ class ProximityGuard {
     config_ = c;
     guard_radius_m_ = (robot_radius_mm + c.guard_margin_mm) * 1e-3;
     map_radius_m_ = (robot_radius_mm + c.map_margin_mm) * 1e-3;
-    core_cos_ = std::cos(c.beam_core_rad);
-    core_sin_ = std::sin(c.beam_core_rad);
+    const math::SinCos core = math::sin_cos(c.beam_core_rad);
+    core_cos_ = core.cos;
+    core_sin_ = core.sin;
     clear();
   }
   void clear() {
@@ -161,8 +163,8 @@ class ProximityGuard {
     // never lose it.
     const float map_r = static_cast<float>(map_radius_m_);
     const float map_r2 = map_r * map_r;
-    const float heading_x = static_cast<float>(std::cos(pose.heading_rad)),
-                heading_y = static_cast<float>(std::sin(pose.heading_rad));
+    const math::SinCos heading = math::sin_cos(pose.heading_rad);
+    const float heading_x = static_cast<float>(heading.cos), heading_y = static_cast<float>(heading.sin);
     const MapSides<Map> sides{map, static_cast<float>(cell_m > 1e-3 ? cell_m : 1e-3), rx, ry, heading_x, heading_y};
     const float map_reach = reach - static_cast<float>(guard_radius_m_) + map_r;
     // One scan: the nearest cell within reach is also the nearest within the radius.
@@ -178,8 +180,8 @@ class ProximityGuard {
     const double walked_m = needed_m < config_.horizon_m ? needed_m : config_.horizon_m;
     int steps = static_cast<int>(std::ceil(walked_m / step));
     if (steps > kMaxSteps) steps = kMaxSteps;
-    const float turn_cos = static_cast<float>(std::cos(kappa * step)),
-                turn_sin = static_cast<float>(std::sin(kappa * step));
+    const math::SinCos turn = math::sin_cos(kappa * step);
+    const float turn_cos = static_cast<float>(turn.cos), turn_sin = static_cast<float>(turn.sin);
     const float half_step = static_cast<float>(step * 0.5);
     float hx = heading_x, hy = heading_y;
     float x = static_cast<float>(pose.x_m), y = static_cast<float>(pose.y_m);

@@ -15,6 +15,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/math/elementary.h"
 #include "core/nav/grid_pose.h"
 
 namespace safepath {
@@ -73,7 +74,7 @@ class SonarHealth {
     }
     const std::uint64_t held_us = now_us - d.run_start_us;
     const bool impossible = range_mm < config_.min_range_mm && held_us >= config_.impossible_after_us;
-    const double moved_m = std::hypot(x_m - d.run_x_m, y_m - d.run_y_m);
+    const double moved_m = math::hypot(x_m - d.run_x_m, y_m - d.run_y_m);
     const double turned_rad = std::fabs(wrap_angle(heading_rad - d.run_heading_rad));
     const bool swept = moved_m >= config_.stuck_motion_m || turned_rad >= config_.stuck_turn_rad;
     if (impossible || (swept && held_us >= config_.stuck_after_us)) {

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/math/elementary.h"
+
 namespace safepath {
 
 struct ExtFloat {
@@ -33,7 +35,7 @@ struct ExtFloat {
     const double floor_value = std::floor(log2_value);
     ExtFloat result;
     result.exponent = static_cast<std::int32_t>(floor_value);
-    result.mantissa = static_cast<float>(std::exp2(log2_value - floor_value));
+    result.mantissa = static_cast<float>(math::exp2(log2_value - floor_value));
     if (result.mantissa >= 2.0f) {  // rounding at the top of [1, 2)
       result.mantissa = 1.0f;
       result.exponent += 1;
@@ -56,7 +58,7 @@ struct ExtFloat {
   // log2 of the value; -infinity for zero.
   double log2() const {
     if (is_zero()) return -HUGE_VAL;
-    return static_cast<double>(exponent) + std::log2(static_cast<double>(mantissa));
+    return static_cast<double>(exponent) + math::log2(static_cast<double>(mantissa));
   }
 };
 

@@ -12,6 +12,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "core/math/elementary.h"
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
 #include "core/plan/hnn_params.h"
@@ -26,8 +27,8 @@ class CoefficientRule {
  public:
   // Parameters must already be valid (check_params).
   explicit CoefficientRule(const HnnParams& params)
-      : log2_b_(std::log2(params.decay())),
-        log2_m_over_a_(std::log2(params.m / params.A)),
+      : log2_b_(math::log2(params.decay())),
+        log2_m_over_a_(math::log2(params.m / params.A)),
         ks_(params.ks),
         dsafe_cells_(params.dsafe_cells),
         unknown_scale_(1.0 + params.ku) {}

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/math/elementary.h"
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
 #include "core/plan/hnn_coefficients.h"
@@ -45,7 +46,7 @@ class HnnField {
     const CoefficientRule rule(params);
     diagonal_weight_ = ExtFloat::from_log2(kDiagonalWeightExponent * rule.log2_b());
     build_row_lanes();
-    input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
+    input_ = ExtFloat::from_log2(math::log2(params.I / params.A));
     for (std::size_t slot = 0; slot < kCoefficientCount; ++slot)
       coefficient_[slot] = ExtFloat::from_log2(log2_coefficient_at<true, kCoefficientHalf>(rule, slot));
   }

@@ -21,6 +21,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/math/elementary.h"
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
 #include "core/plan/hnn_coefficients.h"
@@ -48,7 +49,7 @@ class FixedHnnField {
   void set_params(const HnnParams& params) {
     const CoefficientRule rule(params);
     diagonal_ = from_log2(kDiagonalWeightExponent * rule.log2_b());
-    input_ = from_log2(std::log2(params.I / params.A));
+    input_ = from_log2(math::log2(params.I / params.A));
     for (std::size_t slot = 0; slot < kCoefficientCount; ++slot)
       coefficient_[slot] = from_log2(log2_coefficient_at<UnknownCost, kCoefficientHalf>(rule, slot));
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
@@ -124,7 +125,7 @@ class FixedHnnField {
   // every weight and coefficient at or below its exact value.
   static Fixed from_log2(double log2_value) {
     const double whole = std::floor(log2_value);
-    double scaled = std::floor(std::exp2(log2_value - whole) * kOne);
+    double scaled = std::floor(math::exp2(log2_value - whole) * kOne);
     Fixed result{static_cast<std::uint32_t>(scaled), static_cast<std::int32_t>(whole)};
     if (result.mantissa >= 2 * kOne) result.mantissa = 2 * kOne - 1;  // rounding at the top of [1, 2)
     if (result.mantissa < kOne) result.mantissa = kOne;

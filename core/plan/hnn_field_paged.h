@@ -46,6 +46,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/math/elementary.h"
 #include "core/plan/ext_float.h"
 #include "core/plan/grid.h"
 #include "core/plan/hnn_coefficients.h"
@@ -76,11 +77,11 @@ class PagedHnnField {
 
   void set_params(const HnnParams& params) {
     const CoefficientRule rule(params);
-    diagonal_ = static_cast<float>(std::exp2(kDiagonalWeightExponent * rule.log2_b()));
+    diagonal_ = static_cast<float>(math::exp2(kDiagonalWeightExponent * rule.log2_b()));
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
       for (int k = 0; k < kDiagonalCount; ++k) diagonal_weight_[mask][k] = (mask & (1 << k)) ? diagonal_ : 0.0f;
     }
-    input_ = ExtFloat::from_log2(std::log2(params.I / params.A));
+    input_ = ExtFloat::from_log2(math::log2(params.I / params.A));
     offset_ = kTopExponent - 4 - input_.exponent;
     for (std::size_t slot = 0; slot < kCoefficientCount; ++slot) {
       const double log2_coefficient = log2_coefficient_at<UnknownCost, kCoefficientHalf>(rule, slot);
@@ -88,7 +89,7 @@ class PagedHnnField {
       // A smaller coefficient could take a fast result below float's normal
       // range; -1 sends such cells to the exact update.
       coefficient_[slot] =
-          log2_coefficient >= kFastCoefficientLog2 ? static_cast<float>(std::exp2(log2_coefficient)) : -1.0f;
+          log2_coefficient >= kFastCoefficientLog2 ? static_cast<float>(math::exp2(log2_coefficient)) : -1.0f;
     }
   }
 

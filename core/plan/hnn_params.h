@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "core/math/elementary.h"
+
 namespace safepath {
 
 // d = 4: every node has at most 2d = 8 neighbours (8-connectivity).
@@ -146,9 +148,9 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
   // Worst step: log2(A/m) + the diagonal weight + the largest safety
   // penalty (d_i = 1), in bits, all of it (1 + ku) times in unknown space.
   const double step_bits =
-      (std::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks) * -std::log2(p.decay())) * (1.0 + p.ku);
+      (math::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks) * -math::log2(p.decay())) * (1.0 + p.ku);
   if (!(step_bits < max_bits_per_step(cell_count, exponent_range_bits))) return ParamCheck::decay_too_steep;
-  const double input_bits = std::fabs(std::log2(p.I / p.A));
+  const double input_bits = std::fabs(math::log2(p.I / p.A));
   if (!(input_bits < 0.5 * exponent_range_bits)) return ParamCheck::decay_too_steep;
   return ParamCheck::ok;
 }

@@ -22,6 +22,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include "core/math/elementary.h"
 #include "hal/drive.h"
 #include "hal/p2os/commands.h"
 #include "hal/p2os/packet.h"
@@ -359,8 +360,9 @@ class P2osClient final : public RobotLink, public Sonar, public Drive {
     const double dx = static_cast<double>(odometry_.x_units()) * params_.dist_conv_mm;
     const double dy = static_cast<double>(odometry_.y_units()) * params_.dist_conv_mm;
     const double a = -static_cast<double>(theta0_raw_) * params_.angle_conv_rad;
-    drive_.odometry.x_mm = dx * std::cos(a) - dy * std::sin(a);
-    drive_.odometry.y_mm = dx * std::sin(a) + dy * std::cos(a);
+    const math::SinCos turn = math::sin_cos(a);
+    drive_.odometry.x_mm = dx * turn.cos - dy * turn.sin;
+    drive_.odometry.y_mm = dx * turn.sin + dy * turn.cos;
     drive_.odometry.theta_deg =
         static_cast<double>(odometry_.theta_units()) * params_.angle_conv_rad * 57.29577951308232;
     drive_.left_mm_s = sip.left_mm_s;

@@ -6,9 +6,10 @@
 #  2. the translation unit that includes every core and hal header
 #     (freestanding_check.cpp) pulls in none of the hosted headers below,
 #     transitively (the compiler's -M list);
-#  3. the layers include only downwards: core/plan/ nothing above it,
-#     core/nav/ only core/plan/, hal/ only core/nav/robot_data.h of the
-#     core, core/app/ anything of core/ and hal/.
+#  3. the layers include only downwards: core/math/ nothing, core/plan/
+#     only core/math/, core/nav/ only core/plan/ and core/math/, hal/ only
+#     core/nav/robot_data.h and core/math/ of the core, core/app/ anything
+#     of core/ and hal/.
 # So an `#include <iostream>` or <vector> fails on the host build first.
 #   cmake -DSOURCE_DIR=... -DCXX=... -P tests/core/check_freestanding_includes.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -30,12 +31,13 @@ foreach(source IN LISTS sources)
 endforeach()
 
 # Project includes per layer: the folders a file in each may include from.
-set(layer_core/plan core/plan)
-set(layer_core/nav core/plan core/nav)
-set(layer_hal hal core/nav/robot_data.h)
-set(layer_core/app core/plan core/nav core/app hal)
+set(layer_core/math core/math)
+set(layer_core/plan core/math core/plan)
+set(layer_core/nav core/math core/plan core/nav)
+set(layer_hal hal core/math core/nav/robot_data.h)
+set(layer_core/app core/math core/plan core/nav core/app hal)
 foreach(source IN LISTS sources)
-  string(REGEX MATCH "^(core/plan|core/nav|core/app|hal)/" layer "${source}")
+  string(REGEX MATCH "^(core/math|core/plan|core/nav|core/app|hal)/" layer "${source}")
   if(NOT layer)
     continue()
   endif()

@@ -1,4 +1,5 @@
 // Compiled with -fno-exceptions -fno-rtti: every core header must build so.
+#include "core/math/elementary.h"
 #include "core/plan/cdt.h"
 #include "core/plan/distance_transform.h"
 #include "core/plan/ext_float.h"

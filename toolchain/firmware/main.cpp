@@ -49,11 +49,14 @@ char g_command_line[256];
 
 // The one call site of the control tick: the self-check and the mission
 // share it, so the inlined tick is in the image once (64 KiB of flash).
+// The set-up around it (app_main, self_check, run_mission) runs once and is
+// gnu::cold, built for size; GCC would pass that on to a function only they
+// call, so the tick is marked hot to stay built for speed (its budget).
 // Each part of the last tick in SysTick counts (FirmwareLoop's observer:
 // link in, mapping, EDT, BFS, sweeps, path, decide, link out).
 std::uint32_t g_tick_parts[safepath::kTickPhaseCount];
 
-__attribute__((noinline)) safepath::app::FirmwareTick control_tick(std::uint64_t now_us) {
+__attribute__((noinline, hot)) safepath::app::FirmwareTick control_tick(std::uint64_t now_us) {
   for (std::uint32_t& part : g_tick_parts) part = 0;
   std::uint64_t part_start = safepath::board::systick_counts();
   return g_firmware.tick(now_us, [&part_start](safepath::TickPhase phase) {
@@ -86,7 +89,7 @@ bool inside_map(safepath::Cell c) {
   return c.x >= 0 && c.y >= 0 && c.x < safepath::firmware::kMapCells && c.y < safepath::firmware::kMapCells;
 }
 
-int self_check() {
+[[gnu::cold]] int self_check() {
   const safepath::NavigatorConfig config = safepath::firmware::firmware_navigator_config();
   if (g_firmware.configure(config) != safepath::ParamCheck::ok) {
     say(TextLine().text("invalid configuration"));
@@ -135,7 +138,7 @@ const char* mission_error(safepath::app::MissionParse status) {
              : "bad value";
 }
 
-int run_mission(const safepath::app::MissionSpec& spec) {
+[[gnu::cold]] int run_mission(const safepath::app::MissionSpec& spec) {
   using safepath::NavigatorState;
   const safepath::NavigatorConfig config = safepath::firmware::firmware_navigator_config();
   if (!inside_map(spec.start) || !inside_map(spec.goal)) {
@@ -270,7 +273,7 @@ int run_mission(const safepath::app::MissionSpec& spec) {
 extern "C" void Uart0Rx_Handler() { g_uart.on_rx_interrupt(); }
 extern "C" void Uart0Tx_Handler() { g_uart.on_tx_interrupt(); }
 
-extern "C" int app_main() {
+extern "C" [[gnu::cold]] int app_main() {
   write_map_cells();
   safepath::app::MissionSpec spec;
   const bool have_line = safepath::board::semihost_command_line(g_command_line, sizeof g_command_line);
