@@ -96,6 +96,8 @@ safepath_cli_case(demo_default 0 stdout "collisions: 0" demo --svg ${CMAKE_CURRE
 safepath_cli_case(demo_json 0 stdout "\"legs\":[{\"reached\":true" demo --json --svg ${CMAKE_CURRENT_BINARY_DIR}/demo2.svg --csv ${CMAKE_CURRENT_BINARY_DIR}/demo2.csv)
 safepath_cli_case(eval_help 0 stdout "usage: safepath eval" eval --help)
 safepath_cli_case(eval_bad_seeds 2 stderr "--seeds needs 1 to 1000" eval --seeds 0)
+safepath_cli_case(eval_bad_guard 2 stderr "--guard-mm needs 0 to 500" eval --guard-mm -1)
+safepath_cli_case(demo_bad_margin 2 stderr "--margin-mm needs 0 to 500" demo --margin-mm 501)
 safepath_cli_case(eval_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --json)
 # The campaign at a reduced size: the suite's first 4 pairs (office, furnished rooms,
 # corridor, warehouse) under seeds 1 and 2: every round trip, no contact (exit 0).
