@@ -55,8 +55,8 @@ class ProximityGuard {
   static constexpr std::size_t kCapacity = N;
   static constexpr int kMaxSteps = 64;    // bounds the arc walk whatever the configuration
   static constexpr int kMaxMapSpan = 64;  // cells per side of a map scan (0.5 m at 0.008 m cells), around its centre
-  static constexpr float kMapSlack = 0.9999f;          // float rounding on a straight slide is no approach
-  static constexpr float kSameEchoM2 = 0.03f * 0.03f;  // axis points this close are one echo
+  static constexpr float kMapSlack = 0.9999f;  // float rounding on a straight slide is no approach
+  static constexpr float kSameEchoM = 0.03f;   // axis points this close are one echo
 
   void configure(const ProximityGuardConfig& c, double robot_radius_mm) {
     config_ = c;
@@ -84,8 +84,13 @@ class ProximityGuard {
     std::size_t slot = next_;
     bool refresh = false;
     for (std::size_t i = 0; i < count_; ++i) {
-      const float dx = echoes_[i].x_m[0] - ax, dy = echoes_[i].y_m[0] - ay;
-      if (dx * dx + dy * dy < kSameEchoM2) {
+      // One coordinate first: most kept echoes are farther than that along
+      // x alone, and on a part without an FPU each float operation is a
+      // library call (the full test, and so the result, are unchanged).
+      const float dx = echoes_[i].x_m[0] - ax;
+      if (!(std::fabs(dx) < kSameEchoM)) continue;
+      const float dy = echoes_[i].y_m[0] - ay;
+      if (dx * dx + dy * dy < kSameEchoM * kSameEchoM) {
         slot = i;
         refresh = true;
         break;
@@ -144,11 +149,17 @@ class ProximityGuard {
     float py[3 * N];
     float start_d2[3 * N];
     std::size_t near = 0;
+    // Filters on one coordinate, a little wider than the squared tests
+    // they spare (so they never skip a point those would keep): on a part
+    // without an FPU every float operation is a library call.
+    const float reach_filter = reach * 1.0001f;
     for (std::size_t i = 0; i < count_; ++i) {
       const Echo& e = echoes_[i];
       if (now_us - e.time_us > config_.keep_us) continue;
       for (int k = 0; k < 3; ++k) {
-        const float dx = e.x_m[k] - rx, dy = e.y_m[k] - ry;
+        const float dx = e.x_m[k] - rx;
+        if (std::fabs(dx) > reach_filter) continue;
+        const float dy = e.y_m[k] - ry;
         const float d2 = dx * dx + dy * dy;
         if (d2 > reach * reach) continue;
         px[near] = e.x_m[k];
@@ -186,6 +197,7 @@ class ProximityGuard {
     float hx = heading_x, hy = heading_y;
     float x = static_cast<float>(pose.x_m), y = static_cast<float>(pose.y_m);
     const float r2 = static_cast<float>(guard_radius_m_ * guard_radius_m_);
+    const float radius_filter = static_cast<float>(guard_radius_m_) * 1.0001f;
     for (int s = 1; s <= steps; ++s) {
       // Mid-step heading for the chord, then the new heading.
       const float nhx = hx * turn_cos - hy * turn_sin, nhy = hx * turn_sin + hy * turn_cos;
@@ -194,7 +206,9 @@ class ProximityGuard {
       hx = nhx;
       hy = nhy;
       for (std::size_t i = 0; i < near; ++i) {
-        const float dx = px[i] - x, dy = py[i] - y;
+        const float dx = px[i] - x;
+        if (std::fabs(dx) > radius_filter) continue;
+        const float dy = py[i] - y;
         const float d2 = dx * dx + dy * dy;
         // Inside the guard radius and closer than where the robot stands:
         // this motion would push further into it.
