@@ -16,10 +16,9 @@
 // Accuracy: not correctly rounded, but within 2 ulp of the host's libm
 // for sin, cos and exp2, 4 for atan2 and log2 (3 measured), and 1 for
 // hypot (tests/core/math/test_elementary.cpp). One loop, of a fixed count
-// (the polynomials). The bodies are
-// kept out of line (gnu::noinline, which GCC and Clang both honour): each
-// is called from a few dozen places, and flash, not a call, is what the
-// microcontrollers lack.
+// (the polynomials). The bodies are kept out of line (gnu::noinline, which
+// GCC and Clang both honour): each is called from a few dozen places, and
+// flash, not a call, is what the microcontrollers lack.
 #pragma once
 
 #include <cmath>
