@@ -154,10 +154,15 @@ class HimmGrid {
     const int y1 = static_cast<int>(cy) + r > H - 1 ? H - 1 : static_cast<int>(cy) + r;
     const int x0 = static_cast<int>(cx) - r < 0 ? 0 : static_cast<int>(cx) - r;
     const int x1 = static_cast<int>(cx) + r > W - 1 ? W - 1 : static_cast<int>(cx) + r;
+    const double bound_sq = bounded * bounded;
     for (int y = y0; y <= y1; ++y) {
+      // The row's term once per row: the same sum, bit for bit, with a
+      // third of the double operations (library calls on the M0+).
+      const double ddy = y + 0.5 - cy;
+      const double ddy_sq = ddy * ddy;
       for (int x = x0; x <= x1; ++x) {
-        const double ddx = x + 0.5 - cx, ddy = y + 0.5 - cy;
-        if (ddx * ddx + ddy * ddy <= bounded * bounded) visit(x, y);
+        const double ddx = x + 0.5 - cx;
+        if (ddx * ddx + ddy_sq <= bound_sq) visit(x, y);
       }
     }
   }
