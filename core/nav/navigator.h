@@ -52,11 +52,20 @@ struct NavigatorConfig {
   // knows only that a surface lies somewhere in it) instead of to its
   // centre: the robot's centre keeps radius + margin from every surface
   // the map holds, whatever the cell size (surface_clearance_radius_cells).
-  // Safer (no contact in the campaign with a 50 mm guard margin, 2 of 540
-  // runs with the default 35 mm), but at 0.1 m cells a passage loses
-  // a cell each side, and phantoms close 1 m doors more often (README,
-  // "The closed-loop campaign").
+  // At 0.1 m cells that costs a passage a cell each side, and phantoms close
+  // 1 m doors more often; with narrow_where_needed the centre rule takes
+  // over where it leaves no path. An option: the robot then keeps away from
+  // walls better, but takes long detours where the surface rule's path
+  // exists but is far longer (README, "The closed-loop campaign").
   bool margin_to_surface = false;
+  // With margin_to_surface: where that C-space leaves no path (a passage
+  // narrowed by a phantom beside its wall, a door of 0.9 m whose three
+  // free rows one echo closes), plan with the centre rule instead, until
+  // the robot has driven narrow_distance_m; then the surface rule again.
+  // The wider margin is kept wherever it leaves a way, and passability is
+  // never less than the centre rule's.
+  bool narrow_where_needed = true;
+  double narrow_distance_m = 1.0;
   double free_growth_mm = 150.0;  // a disc's free distance grows at most this per reading
   // No path: turn in place this long to let the sonars re-examine the
   // surroundings (sonar artefacts fade as rays pass through them) before
@@ -175,6 +184,12 @@ class Navigator {
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
     config_.hnn = navigator_planner_params(config);
+    NavigatorConfig centre_rule = config;
+    centre_rule.margin_to_surface = false;
+    narrow_hnn_ = navigator_planner_params(centre_rule);
+    can_narrow_ = config.margin_to_surface && config.narrow_where_needed &&
+                  narrow_hnn_.robot_radius_cells != config_.hnn.robot_radius_cells;
+    narrowed_ = false;
     himm_ = HimmGrid<W, H>(config.himm);
     sonar_health_.configure(config.sonar_health);
     guard_.configure(config.guard, config.robot_radius_mm);
@@ -212,6 +227,9 @@ class Navigator {
     forgot_whole_map_ = false;
   }
   void cancel() { state_ = NavigatorState::idle; }
+  // True while the planner uses the centre rule where the surface rule left
+  // no path (NavigatorConfig::narrow_where_needed).
+  bool narrowed() const { return narrowed_; }
 
   NavigatorOutput tick(const NavigatorInput& in) { return tick(in, NoTickObserver{}); }
   // The same, calling observe(TickPhase) as each part of the tick ends
@@ -366,6 +384,13 @@ class Navigator {
 
   template <typename TickObserver>
   void act(NavigatorOutput& out, std::uint32_t elapsed_us, TickObserver& observe) {
+    if (narrowed_) {
+      const double nx = pose_.x_m - narrowed_x_m_, ny = pose_.y_m - narrowed_y_m_;
+      if (nx * nx + ny * ny >= config_.narrow_distance_m * config_.narrow_distance_m) {
+        narrowed_ = false;
+        (void)planner_.set_params(config_.hnn);  // checked in configure()
+      }
+    }
     const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
     const Cell start = nearest_unblocked(here);  // brings the EDT and C-space up to date
     // A goal inside grown C-space (or under a sonar artefact) is approached
@@ -397,6 +422,15 @@ class Navigator {
       failed_us_ = 0;  // a search that failed is over
     } else {
       stalled_us_ = saturating_add(stalled_us_, elapsed_us);
+    }
+    if (!usable && can_narrow_ && !narrowed_) {
+      // No way with the surface rule: the next decision plans with the
+      // centre rule (one tick standing, a new C-space and field).
+      narrowed_ = true;
+      narrowed_x_m_ = pose_.x_m;
+      narrowed_y_m_ = pose_.y_m;
+      (void)planner_.set_params(narrow_hnn_);  // checked in configure()
+      return;
     }
     if (!usable || held_us_ >= config_.held_patience_us || stalled_us_ >= config_.stall_patience_us) {
       const std::uint32_t failed_before_us = failed_us_;
@@ -544,6 +578,10 @@ class Navigator {
   static constexpr int kMaxForgetLevel = 24;
   int forget_level_ = 0;
   bool forgot_whole_map_ = false;
+  HnnParams narrow_hnn_{};  // the centre rule's C-space (narrow_where_needed)
+  bool can_narrow_ = false;
+  bool narrowed_ = false;
+  double narrowed_x_m_ = 0.0, narrowed_y_m_ = 0.0;
   double trail_x_cells_ = -1e9;  // where the trail was last marked (cells)
   double trail_y_cells_ = -1e9;
   double last_range_mm_[kMaxDiscs] = {};

@@ -87,6 +87,8 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
   double millimetres = 0;
   if (option == "--margin-to-surface") {
     navigator.margin_to_surface = true;
+  } else if (option == "--margin-to-centre") {
+    navigator.margin_to_surface = false;
   } else if (option == "--margin-mm") {
     if (!args.value_of(option, value)) return true;
     if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {

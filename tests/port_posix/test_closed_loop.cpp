@@ -182,3 +182,26 @@ TEST_CASE("A front sonar stuck at 0 mm is marked dead and the robot still reache
     CHECK(r.dead_discs == (1u << 3));
   }
 }
+
+TEST_CASE("Closed loop: the surface margin narrows to the centre rule where it leaves no path",
+          "[posix][closed_loop][margin]") {
+  // The office from its right edge to the left rooms, with the harsh sonar
+  // (seed 2): phantoms beside the walls close the 0.9 m passage by the
+  // pillar under the surface rule (three free cell rows), and that run
+  // ended in no_path after 771 s before the centre rule could take over.
+  const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
+  REQUIRE(office.ok);
+  ExperimentOptions options;
+  options.navigator.margin_to_surface = true;
+  options.sonar_faults = true;
+  options.sim_seed = 2;
+  const ExperimentReport narrowing = run_experiment(office.map, {94, 11}, {8, 37}, options);
+  INFO("with narrowing: " << narrowing.status);
+  CHECK(narrowing.status == "reached");
+  CHECK(narrowing.collisions == 0);
+  options.navigator.narrow_where_needed = false;
+  const ExperimentReport surface_only = run_experiment(office.map, {94, 11}, {8, 37}, options);
+  INFO("surface rule only: " << surface_only.status);
+  CHECK(surface_only.status != "reached");
+  CHECK(surface_only.collisions == 0);
+}
