@@ -199,6 +199,9 @@ class Navigator {
       flank_cos_[part] = turn.cos;
       flank_sin_[part] = turn.sin;
     }
+    // The centre rule's parameters are checked here, so switching to them
+    // later cannot fail (a smaller radius of the same network).
+    if (can_narrow_ && planner_.set_params(narrow_hnn_) != ParamCheck::ok) can_narrow_ = false;
     const ParamCheck check = planner_.set_params(config_.hnn);
     reset_map();
     return check;
