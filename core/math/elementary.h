@@ -113,37 +113,6 @@ struct Reduced {
 
 }  // namespace detail
 
-[[gnu::noinline]] inline double sin(double x) {
-  if (!std::isfinite(x)) return x - x;  // NaN
-  if (x == 0.0) return x;               // keeps the sign of zero
-  const detail::Reduced q = detail::reduce_half_pi(x);
-  switch (q.quadrant) {
-    case 0:
-      return detail::sin_kernel(q.r);
-    case 1:
-      return detail::cos_kernel(q.r);
-    case 2:
-      return -detail::sin_kernel(q.r);
-    default:
-      return -detail::cos_kernel(q.r);
-  }
-}
-
-[[gnu::noinline]] inline double cos(double x) {
-  if (!std::isfinite(x)) return x - x;
-  const detail::Reduced q = detail::reduce_half_pi(x);
-  switch (q.quadrant) {
-    case 0:
-      return detail::cos_kernel(q.r);
-    case 1:
-      return -detail::sin_kernel(q.r);
-    case 2:
-      return -detail::cos_kernel(q.r);
-    default:
-      return detail::sin_kernel(q.r);
-  }
-}
-
 // Both of one angle, with one range reduction (a rotation needs both).
 struct SinCos {
   double sin;
@@ -163,6 +132,23 @@ struct SinCos {
       return SinCos{-s, -c};
     default:
       return SinCos{-c, s};
+  }
+}
+
+inline double sin(double x) { return sin_cos(x).sin; }
+// cos alone (the follower's, every tick): only the kernel it needs.
+[[gnu::noinline]] inline double cos(double x) {
+  if (!std::isfinite(x)) return x - x;
+  const detail::Reduced q = detail::reduce_half_pi(x);
+  switch (q.quadrant) {
+    case 0:
+      return detail::cos_kernel(q.r);
+    case 1:
+      return -detail::sin_kernel(q.r);
+    case 2:
+      return -detail::cos_kernel(q.r);
+    default:
+      return detail::sin_kernel(q.r);
   }
 }
 

@@ -82,27 +82,30 @@ bool wants_firmware_config(int argc, char** argv, int first) {
   return false;
 }
 
-bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator) {
+namespace {
+// The value of a millimetre option from 0 to 500 into `target`; on a bad
+// value `target` is left as it was and the error recorded.
+void read_millimetres(const std::string& option, Arguments& args, double& target) {
   std::string value;
   double millimetres = 0;
+  if (!args.value_of(option, value)) return;
+  if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {
+    args.fail(option + " needs 0 to 500");
+    return;
+  }
+  target = millimetres;
+}
+}  // namespace
+
+bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator) {
   if (option == "--margin-to-surface") {
     navigator.margin_to_surface = true;
   } else if (option == "--margin-to-centre") {
     navigator.margin_to_surface = false;
   } else if (option == "--margin-mm") {
-    if (!args.value_of(option, value)) return true;
-    if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {
-      args.fail("--margin-mm needs 0 to 500");
-      return true;
-    }
-    navigator.clearance_margin_mm = millimetres;
+    read_millimetres(option, args, navigator.clearance_margin_mm);
   } else if (option == "--guard-mm") {
-    if (!args.value_of(option, value)) return true;
-    if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {
-      args.fail("--guard-mm needs 0 to 500");
-      return true;
-    }
-    navigator.guard.guard_margin_mm = millimetres;
+    read_millimetres(option, args, navigator.guard.guard_margin_mm);
   } else {
     return false;
   }
