@@ -48,24 +48,18 @@ struct NavigatorConfig {
   double lookahead_cells = 4.0;       // the follower aims this far along the path
   double beam_flank_rad = 0.26;       // 15 degrees: the beam edges, cleared like the axis (30 degree beam)
   double clearance_margin_mm = 50.0;  // added to the robot radius for C-space
-  // C-space to the nearest point of each obstacle cell's square (the map
-  // knows only that a surface lies somewhere in it) instead of to its
+  // The margin to the nearest point of each obstacle cell's square (the
+  // map knows only that a surface lies somewhere in it) instead of to its
   // centre: the robot's centre keeps radius + margin from every surface
-  // the map holds, whatever the cell size (surface_clearance_radius_cells).
-  // At 0.1 m cells that costs a passage a cell each side, and phantoms close
-  // 1 m doors more often; with narrow_where_needed the centre rule takes
-  // over where it leaves no path. An option: the robot then keeps away from
-  // walls better, but takes long detours where the surface rule's path
-  // exists but is far longer (README, "The closed-loop campaign").
-  bool margin_to_surface = false;
-  // With margin_to_surface: where that C-space leaves no path (a passage
-  // narrowed by a phantom beside its wall, a door of 0.9 m whose three
-  // free rows one echo closes), plan with the centre rule instead, until
-  // the robot has driven narrow_distance_m; then the surface rule again.
-  // The wider margin is kept wherever it leaves a way, and passability is
-  // never less than the centre rule's.
-  bool narrow_where_needed = true;
-  double narrow_distance_m = 1.0;
+  // the map holds, whatever the cell size (surface_clearance_radius_cells),
+  // wherever that leaves a way. C-space blocks by the centre rule; the
+  // cells the surface rule blocks besides are a keep-out zone (HnnParams::
+  // keepout_radius_cells) costing surface_margin_strength extra steps
+  // each, so a path keeps the full margin unless the way round is longer
+  // than that, and a passage only the centre rule leaves open (a 0.9 m door
+  // a phantom narrows) stays passable.
+  bool margin_to_surface = true;
+  double surface_margin_strength = 10.0;
   double free_growth_mm = 150.0;  // a disc's free distance grows at most this per reading
   // No path: turn in place this long to let the sonars re-examine the
   // surroundings (sonar artefacts fade as rays pass through them) before
@@ -122,15 +116,18 @@ struct NavigatorConfig {
 };
 
 // The planner's parameters a navigator runs with: the configured network,
-// and C-space grown by the robot's radius plus the margin, in cells (to
-// each obstacle cell's centre, or with margin_to_surface to the nearest
-// point of its square: the robot's centre then keeps radius + margin from
-// every surface the map holds, whatever the cell size).
+// and C-space grown by the robot's radius plus the margin, in cells, to
+// each obstacle cell's centre; with margin_to_surface a keep-out zone out
+// to the radius that keeps that margin to the nearest point of each
+// obstacle cell's square.
 inline HnnParams navigator_planner_params(const NavigatorConfig& config) {
   HnnParams params = config.hnn;
   const double clearance_cells = (config.robot_radius_mm + config.clearance_margin_mm) * 1e-3 / config.resolution_m;
-  params.robot_radius_cells =
-      config.margin_to_surface ? surface_clearance_radius_cells(clearance_cells) : clearance_cells;
+  params.robot_radius_cells = clearance_cells;
+  if (config.margin_to_surface) {
+    params.keepout_radius_cells = surface_clearance_radius_cells(clearance_cells);
+    params.keepout_strength = config.surface_margin_strength;
+  }
   return params;
 }
 
@@ -184,12 +181,6 @@ class Navigator {
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
     config_.hnn = navigator_planner_params(config);
-    NavigatorConfig centre_rule = config;
-    centre_rule.margin_to_surface = false;
-    narrow_hnn_ = navigator_planner_params(centre_rule);
-    can_narrow_ = config.margin_to_surface && config.narrow_where_needed &&
-                  narrow_hnn_.robot_radius_cells != config_.hnn.robot_radius_cells;
-    narrowed_ = false;
     himm_ = HimmGrid<W, H>(config.himm);
     sonar_health_.configure(config.sonar_health);
     guard_.configure(config.guard, config.robot_radius_mm);
@@ -199,9 +190,6 @@ class Navigator {
       flank_cos_[part] = turn.cos;
       flank_sin_[part] = turn.sin;
     }
-    // The centre rule's parameters are checked here, so switching to them
-    // later cannot fail (a smaller radius of the same network).
-    if (can_narrow_ && planner_.set_params(narrow_hnn_) != ParamCheck::ok) can_narrow_ = false;
     const ParamCheck check = planner_.set_params(config_.hnn);
     reset_map();
     return check;
@@ -230,10 +218,6 @@ class Navigator {
     forgot_whole_map_ = false;
   }
   void cancel() { state_ = NavigatorState::idle; }
-  // True while the planner uses the centre rule where the surface rule left
-  // no path (NavigatorConfig::narrow_where_needed).
-  bool narrowed() const { return narrowed_; }
-
   NavigatorOutput tick(const NavigatorInput& in) { return tick(in, NoTickObserver{}); }
   // The same, calling observe(TickPhase) as each part of the tick ends
   // (mapping, edt, bfs, sweeps, path; a part that does not run this tick
@@ -387,13 +371,6 @@ class Navigator {
 
   template <typename TickObserver>
   void act(NavigatorOutput& out, std::uint32_t elapsed_us, TickObserver& observe) {
-    if (narrowed_) {
-      const double nx = pose_.x_m - narrowed_x_m_, ny = pose_.y_m - narrowed_y_m_;
-      if (nx * nx + ny * ny >= config_.narrow_distance_m * config_.narrow_distance_m) {
-        narrowed_ = false;
-        (void)planner_.set_params(config_.hnn);  // checked in configure()
-      }
-    }
     const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
     const Cell start = nearest_unblocked(here);  // brings the EDT and C-space up to date
     // A goal inside grown C-space (or under a sonar artefact) is approached
@@ -425,15 +402,6 @@ class Navigator {
       failed_us_ = 0;  // a search that failed is over
     } else {
       stalled_us_ = saturating_add(stalled_us_, elapsed_us);
-    }
-    if (!usable && can_narrow_ && !narrowed_) {
-      // No way with the surface rule: the next decision plans with the
-      // centre rule (one tick standing, a new C-space and field).
-      narrowed_ = true;
-      narrowed_x_m_ = pose_.x_m;
-      narrowed_y_m_ = pose_.y_m;
-      (void)planner_.set_params(narrow_hnn_);  // checked in configure()
-      return;
     }
     if (!usable || held_us_ >= config_.held_patience_us || stalled_us_ >= config_.stall_patience_us) {
       const std::uint32_t failed_before_us = failed_us_;
@@ -581,10 +549,6 @@ class Navigator {
   static constexpr int kMaxForgetLevel = 24;
   int forget_level_ = 0;
   bool forgot_whole_map_ = false;
-  HnnParams narrow_hnn_{};  // the centre rule's C-space (narrow_where_needed)
-  bool can_narrow_ = false;
-  bool narrowed_ = false;
-  double narrowed_x_m_ = 0.0, narrowed_y_m_ = 0.0;
   double trail_x_cells_ = -1e9;  // where the trail was last marked (cells)
   double trail_y_cells_ = -1e9;
   double last_range_mm_[kMaxDiscs] = {};

@@ -20,9 +20,10 @@
 namespace safepath {
 
 // log2 of a cell's coefficient (m/A) ws_i, by its squared distance sq to
-// the nearest obstacle: ws_i = b^(ks/d_i) for 0 < d_i < Dsafe, else 1; in
-// a cell the robot has not proven, (1 + ku) times that (the coefficient to
-// the power 1 + ku, still in (0, m/A]).
+// the nearest obstacle: ws_i = b^(ks/d_i) for 0 < d_i < Dsafe, else 1,
+// times b^keepout_strength for d_i < keepout_radius_cells; in a cell the
+// robot has not proven, (1 + ku) times that (the coefficient to the power
+// 1 + ku, still in (0, m/A]).
 class CoefficientRule {
  public:
   // Parameters must already be valid (check_params).
@@ -31,13 +32,19 @@ class CoefficientRule {
         log2_m_over_a_(math::log2(params.m / params.A)),
         ks_(params.ks),
         dsafe_cells_(params.dsafe_cells),
-        unknown_scale_(1.0 + params.ku) {}
+        unknown_scale_(1.0 + params.ku),
+        keepout_below_(params.keepout_radius_cells > 0.0
+                           ? std::ceil(params.keepout_radius_cells * params.keepout_radius_cells)
+                           : 0.0),
+        keepout_log2_(params.keepout_strength * log2_b_) {}
 
   double log2_b() const { return log2_b_; }
   double log2_coefficient(std::size_t sq, bool proven = true) const {
     const double d = std::sqrt(static_cast<double>(sq));
     const bool near = d > 0.0 && d < dsafe_cells_;
-    const double known = log2_m_over_a_ + (near ? (ks_ / d) * log2_b_ : 0.0);
+    // d < r  <=>  d^2 < ceil(r^2) for integer d^2, as for C-space.
+    const bool kept_out = static_cast<double>(sq) < keepout_below_;
+    const double known = log2_m_over_a_ + (near ? (ks_ / d) * log2_b_ : 0.0) + (kept_out ? keepout_log2_ : 0.0);
     return proven ? known : known * unknown_scale_;
   }
 
@@ -47,6 +54,8 @@ class CoefficientRule {
   double ks_;
   double dsafe_cells_;
   double unknown_scale_;
+  double keepout_below_;  // ceil(keepout radius^2): squared distances below it are kept out
+  double keepout_log2_;
 };
 
 // Entries for one kind of cell: every squared distance up to the largest

@@ -32,6 +32,14 @@ struct HnnParams {
   // through space never driven. Every coefficient stays in (0, m/A], so the
   // no-local-maxima argument is unchanged. 0: the paper's network.
   double ku = 0.0;
+  // Keep-out zone: a cell closer than keepout_radius_cells to an obstacle
+  // (centre to centre, as robot_radius_cells) that C-space does not block
+  // costs about keepout_strength extra steps, so a path keeps that far from
+  // walls wherever the way round is shorter than the extra, and still
+  // passes where only the zone is left (a narrow door). The coefficient
+  // gains the factor b^keepout_strength: still in (0, m/A]. 0: none.
+  double keepout_radius_cells = 0.0;
+  double keepout_strength = 0.0;
 
   // b = 2md/A, the decay per orthogonal step of the potential (< 1 required).
   double decay() const { return 2.0 * m * kHalfNeighbourCount / A; }
@@ -66,19 +74,21 @@ inline double surface_clearance_radius_cells(double clearance_cells) {
 
 enum class ParamCheck : unsigned char {
   ok,
-  not_finite,             // a parameter is NaN or infinite
-  a_not_above_2md,        // A > 2md must hold strictly (Theorems 1-3)
-  a_too_close_to_2md,     // b so close to 1 that float rounding could break strict ascent
-  m_not_positive,         // m > 0
-  i_not_positive,         // I > 0
-  ks_negative,            // ks >= 0
-  dsafe_negative,         // Dsafe >= 0
-  ku_negative,            // ku >= 0
-  ku_unsupported,         // ku > 0 on a compact planner built without UnknownCost (the firmware's)
-  dsafe_above_capacity,   // Dsafe larger than the planner was compiled for
-  radius_negative,        // robot radius >= 0
-  radius_above_capacity,  // robot radius beyond the distances this planner build stores
-  decay_too_steep,        // the potential would leave the exponent range on this grid
+  not_finite,              // a parameter is NaN or infinite
+  a_not_above_2md,         // A > 2md must hold strictly (Theorems 1-3)
+  a_too_close_to_2md,      // b so close to 1 that float rounding could break strict ascent
+  m_not_positive,          // m > 0
+  i_not_positive,          // I > 0
+  ks_negative,             // ks >= 0
+  dsafe_negative,          // Dsafe >= 0
+  ku_negative,             // ku >= 0
+  ku_unsupported,          // ku > 0 on a compact planner built without UnknownCost (the firmware's)
+  dsafe_above_capacity,    // Dsafe larger than the planner was compiled for
+  radius_negative,         // robot radius >= 0
+  radius_above_capacity,   // robot radius beyond the distances this planner build stores
+  keepout_negative,        // keep-out radius and strength >= 0
+  keepout_above_capacity,  // keep-out radius beyond what this planner build tabulates
+  decay_too_steep,         // the potential would leave the exponent range on this grid
 };
 
 constexpr const char* to_message(ParamCheck check) {
@@ -112,6 +122,10 @@ constexpr const char* to_message(ParamCheck check) {
       return "the robot radius must be 0 or greater";
     case ParamCheck::radius_above_capacity:
       return "the robot radius is larger than this planner build's distance range (compact builds: < 15.97 cells)";
+    case ParamCheck::keepout_negative:
+      return "the keep-out radius and strength must be 0 or greater";
+    case ParamCheck::keepout_above_capacity:
+      return "the keep-out radius is larger than this planner build's Dsafe capacity and distance range";
     case ParamCheck::decay_too_steep:
       return "A/m or ks is so large that the potential's exponent could overflow on this grid";
   }
@@ -132,7 +146,8 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
                                double max_radius_cells = HUGE_VAL,
                                double exponent_range_bits = kDefaultExponentRangeBits) {
   if (!std::isfinite(p.A) || !std::isfinite(p.m) || !std::isfinite(p.I) || !std::isfinite(p.ks) ||
-      !std::isfinite(p.dsafe_cells) || !std::isfinite(p.robot_radius_cells) || !std::isfinite(p.ku)) {
+      !std::isfinite(p.dsafe_cells) || !std::isfinite(p.robot_radius_cells) || !std::isfinite(p.ku) ||
+      !std::isfinite(p.keepout_radius_cells) || !std::isfinite(p.keepout_strength)) {
     return ParamCheck::not_finite;
   }
   if (!(p.m > 0.0)) return ParamCheck::m_not_positive;
@@ -145,10 +160,18 @@ inline ParamCheck check_params(const HnnParams& p, double max_dsafe_cells, doubl
   if (p.dsafe_cells > max_dsafe_cells) return ParamCheck::dsafe_above_capacity;
   if (!(p.robot_radius_cells >= 0.0)) return ParamCheck::radius_negative;
   if (p.robot_radius_cells > max_radius_cells) return ParamCheck::radius_above_capacity;
+  if (!(p.keepout_radius_cells >= 0.0) || !(p.keepout_strength >= 0.0)) return ParamCheck::keepout_negative;
+  // The coefficient table holds a slot per squared distance up to the
+  // largest Dsafe's, and saturated distances read up to max_radius_cells.
+  if (p.keepout_radius_cells > max_dsafe_cells || p.keepout_radius_cells > max_radius_cells)
+    return ParamCheck::keepout_above_capacity;
   // Worst step: log2(A/m) + the diagonal weight + the largest safety
-  // penalty (d_i = 1), in bits, all of it (1 + ku) times in unknown space.
+  // penalty (d_i = 1) + the keep-out's, in bits, all of it (1 + ku) times
+  // in unknown space.
+  const double keepout = p.keepout_radius_cells > 0.0 ? p.keepout_strength : 0.0;
   const double step_bits =
-      (math::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks) * -math::log2(p.decay())) * (1.0 + p.ku);
+      (math::log2(p.A / p.m) + (1.0 + kDiagonalWeightExponent + p.ks + keepout) * -math::log2(p.decay())) *
+      (1.0 + p.ku);
   if (!(step_bits < max_bits_per_step(cell_count, exponent_range_bits))) return ParamCheck::decay_too_steep;
   const double input_bits = std::fabs(math::log2(p.I / p.A));
   if (!(input_bits < 0.5 * exponent_range_bits)) return ParamCheck::decay_too_steep;

@@ -157,7 +157,8 @@ class Planner {
     if (radius_changed) mark_whole_map_dirty();
     if constexpr (DistanceTransform<W, H, DistSq>::kSaturated) {
       // Saturate just beyond what the parameters read (C-space below r^2,
-      // safety below Dsafe^2): a map edit then reaches only that far.
+      // safety below Dsafe^2, the keep-out zone): a map edit then reaches
+      // only that far.
       const std::uint32_t top = needed_saturation(params_);
       if (static_cast<std::int32_t>(top) != edt_.saturation()) {
         edt_.set_saturation(top);
@@ -173,13 +174,16 @@ class Planner {
   }
 
   // Compact planners store min(d^2, this): every squared distance below
-  // ceil(r^2) (C-space) and ceil(Dsafe^2) (safety weights) stays exact,
-  // and a saturated value still reads as "clear of both". Clearances are
+  // ceil(r^2) (C-space), ceil(Dsafe^2) (safety weights) and the keep-out
+  // radius's square stays exact, and a saturated value still reads as
+  // "clear of all three". Clearances are
   // reported up to its square root only.
   static std::uint32_t needed_saturation(const HnnParams& params) {
     const double radius_sq = std::ceil(params.robot_radius_cells * params.robot_radius_cells);
     const double dsafe_sq = std::ceil(params.dsafe_cells * params.dsafe_cells);
-    const double top = radius_sq > dsafe_sq ? radius_sq : dsafe_sq;
+    const double keepout_sq = std::ceil(params.keepout_radius_cells * params.keepout_radius_cells);
+    const double wider = radius_sq > dsafe_sq ? radius_sq : dsafe_sq;
+    const double top = wider > keepout_sq ? wider : keepout_sq;
     return top < 1.0 ? 1u : (top > 255.0 ? 255u : static_cast<std::uint32_t>(top));
   }
 

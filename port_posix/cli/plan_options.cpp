@@ -83,17 +83,18 @@ bool wants_firmware_config(int argc, char** argv, int first) {
 }
 
 namespace {
-// The value of a millimetre option from 0 to 500 into `target`; on a bad
-// value `target` is left as it was and the error recorded.
-void read_millimetres(const std::string& option, Arguments& args, double& target) {
+// The value of an option from 0 to `largest` into `target`; on a bad
+// value `target` is left as it was and the error recorded ("needs 0 to
+// <largest><unit>").
+void read_bounded(const std::string& option, Arguments& args, double largest, const char* unit, double& target) {
   std::string value;
-  double millimetres = 0;
+  double number = 0;
   if (!args.value_of(option, value)) return;
-  if (!parse_double(value, millimetres) || millimetres < 0 || millimetres > 500) {
-    args.fail(option + " needs 0 to 500");
+  if (!parse_double(value, number) || number < 0 || number > largest) {
+    args.fail(option + " needs 0 to " + std::to_string(static_cast<int>(largest)) + unit);
     return;
   }
-  target = millimetres;
+  target = number;
 }
 }  // namespace
 
@@ -103,9 +104,11 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
   } else if (option == "--margin-to-centre") {
     navigator.margin_to_surface = false;
   } else if (option == "--margin-mm") {
-    read_millimetres(option, args, navigator.clearance_margin_mm);
+    read_bounded(option, args, 500, "", navigator.clearance_margin_mm);
+  } else if (option == "--margin-strength") {
+    read_bounded(option, args, 100, " (extra steps per cell)", navigator.surface_margin_strength);
   } else if (option == "--guard-mm") {
-    read_millimetres(option, args, navigator.guard.guard_margin_mm);
+    read_bounded(option, args, 500, "", navigator.guard.guard_margin_mm);
   } else {
     return false;
   }

@@ -45,16 +45,19 @@ bool wants_firmware_config(int argc, char** argv, int first);
   "                     per decision: core/app/firmware_config.h) on the host's planner\n"
 
 // The robot's safety options, for the commands that drive it (demo, eval):
-// --margin-mm, --margin-to-surface, --margin-to-centre, --guard-mm. True
+// --margin-mm, --margin-to-surface, --margin-to-centre, --margin-strength,
+// --guard-mm. True
 // when `option` was one.
 bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator);
-#define SAFEPATH_ROBOT_OPTIONS_HELP                                                            \
-  "  --margin-mm D      clearance added to the 250 mm robot radius in C-space (default 50)\n"  \
-  "  --margin-to-surface the margin to the nearest point of each obstacle cell, with the\n"    \
-  "                     centre rule only where that leaves no path (safer, detours: README,\n" \
-  "                     \"The closed-loop campaign\")\n"                                       \
-  "  --margin-to-centre the margin to each obstacle cell's centre (the default)\n"             \
-  "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"          \
+#define SAFEPATH_ROBOT_OPTIONS_HELP                                                             \
+  "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"              \
+  "  --margin-to-surface keep the margin to the nearest point of each obstacle cell wherever\n" \
+  "                     there is room (the default): C-space to cell centres, the cells\n"      \
+  "                     between a keep-out zone the path avoids unless the way round is\n"      \
+  "                     longer (README, \"The safety margin\")\n"                               \
+  "  --margin-to-centre the margin to each obstacle cell's centre only (no keep-out zone)\n"    \
+  "  --margin-strength S extra steps each cell of the keep-out zone costs (default 10)\n"       \
+  "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"           \
   "                     (the proximity guard; default 35)\n"
 
 }  // namespace safepath::posix

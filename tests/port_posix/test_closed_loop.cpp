@@ -1,6 +1,8 @@
 // The whole robot in closed loop: firmware (P2OS client, HIMM, HNN planner,
 // follower) driving the simulated Pioneer through a real pty, in lockstep,
 // on several worlds: out to the goal and back, without touching anything.
+#include <cmath>
+
 #include "port_posix/firmware/experiment.h"
 #include "port_posix/maps/grid_map.h"
 #include "port_posix/maps/map_generators.h"
@@ -183,25 +185,28 @@ TEST_CASE("A front sonar stuck at 0 mm is marked dead and the robot still reache
   }
 }
 
-TEST_CASE("Closed loop: the surface margin narrows to the centre rule where it leaves no path",
+TEST_CASE("Closed loop: the surface margin is a keep-out zone, so a passage it would close stays open",
           "[posix][closed_loop][margin]") {
   // The office from its right edge to the left rooms, with the harsh sonar
   // (seed 2): phantoms beside the walls close the 0.9 m passage by the
-  // pillar under the surface rule (three free cell rows), and that run
-  // ended in no_path after 771 s before the centre rule could take over.
+  // pillar when the surface rule's cells are blocked (C-space of radius
+  // sqrt(13.5) cells: a 117 mm margin to cell centres blocks the same
+  // cells), and that run does not get there. As a keep-out zone over the
+  // centre rule's C-space the passage stays open.
   const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
   REQUIRE(office.ok);
   ExperimentOptions options;
-  options.navigator.margin_to_surface = true;
   options.sonar_faults = true;
   options.sim_seed = 2;
-  const ExperimentReport narrowing = run_experiment(office.map, {94, 11}, {8, 37}, options);
-  INFO("with narrowing: " << narrowing.status);
-  CHECK(narrowing.status == "reached");
-  CHECK(narrowing.collisions == 0);
-  options.navigator.narrow_where_needed = false;
-  const ExperimentReport surface_only = run_experiment(office.map, {94, 11}, {8, 37}, options);
-  INFO("surface rule only: " << surface_only.status);
-  CHECK(surface_only.status != "reached");
-  CHECK(surface_only.collisions == 0);
+  REQUIRE(options.navigator.margin_to_surface);  // the default
+  const ExperimentReport zone = run_experiment(office.map, {94, 11}, {8, 37}, options);
+  INFO("keep-out zone: " << zone.status);
+  CHECK(zone.status == "reached");
+  CHECK(zone.collisions == 0);
+  options.navigator.margin_to_surface = false;
+  options.navigator.clearance_margin_mm = std::sqrt(13.5) * 100.0 - 250.0 + 0.1;
+  const ExperimentReport blocked = run_experiment(office.map, {94, 11}, {8, 37}, options);
+  INFO("the surface rule's cells blocked: " << blocked.status);
+  CHECK(blocked.status != "reached");
+  CHECK(blocked.collisions == 0);
 }

@@ -28,6 +28,7 @@ struct WiredWorld {
   double rotation_deg_s = 0.0;
   std::uint64_t time_us = 0;
   bool started = false;
+  bool wheels_stuck = false;  // the wheels turn on the spot but the robot does not move
 
   // boxed: no wall across, but a closed box around cells 27..35, 16..24.
   explicit WiredWorld(bool boxed = false) {
@@ -52,7 +53,7 @@ struct WiredWorld {
   }
   GridPose pose() const { return from_odometry(origin, odometry.x_mm, odometry.y_mm, odometry.theta_deg); }
   void advance(std::uint64_t now_us) {
-    if (started && now_us > time_us) {
+    if (started && now_us > time_us && !wheels_stuck) {
       const double dt_s = static_cast<double>(now_us - time_us) * 1e-6;
       const double theta = odometry.theta_deg * kPiValue / 180.0;
       odometry.x_mm += translation_mm_s * dt_s * std::cos(theta);
@@ -227,30 +228,42 @@ TEST_CASE("Firmware loop drives a directly wired robot through the HAL interface
 // robot gives up on a goal inside a closed box after about as long as at
 // 100 ms (twice the ticks).
 TEST_CASE("Firmware loop: giving up takes the same time at any control period", "[app][loop]") {
-  double gave_up_s[2] = {0.0, 0.0};
-  const std::uint64_t periods_us[2] = {100000, 50000};
-  for (int run = 0; run < 2; ++run) {
-    WiredWorld world(true);
-    WiredLink link(world);
-    WiredSonar sonar(world);
-    WiredDrive drive(world, link);
-    app::FirmwareLoop<Navigator<40, 30>> loop(link, sonar, drive);
-    NavigatorConfig config;
-    REQUIRE(loop.configure(config) == ParamCheck::ok);
-    loop.start(0, world.origin);
-    loop.set_goal(Cell{31, 20});
-    const double radius_m = config.robot_radius_mm * 1e-3;
-    NavigatorState end = NavigatorState::navigating;
-    std::uint64_t now_us = 0;
-    while (end == NavigatorState::navigating && now_us < 300000000) {
-      now_us += periods_us[run];
-      const app::FirmwareTick t = loop.tick(now_us);
-      if (t.link_up) end = t.output.state;
-      REQUIRE(world.clearance_m(radius_m) > 0.0);
+  // The patience rules count time, not ticks. With the wheels stuck the
+  // robot sees the same scene at every period, so only the rules' timing
+  // can differ; a driving robot explores a different route at each period
+  // (tens of seconds apart), so there it only has to end.
+  for (const bool stuck : {true, false}) {
+    double gave_up_s[3] = {0.0, 0.0, 0.0};
+    const std::uint64_t periods_us[3] = {100000, 50000, 120000};
+    for (int run = 0; run < 3; ++run) {
+      WiredWorld world(true);
+      world.wheels_stuck = stuck;
+      WiredLink link(world);
+      WiredSonar sonar(world);
+      WiredDrive drive(world, link);
+      app::FirmwareLoop<Navigator<40, 30>> loop(link, sonar, drive);
+      NavigatorConfig config;
+      REQUIRE(loop.configure(config) == ParamCheck::ok);
+      loop.start(0, world.origin);
+      loop.set_goal(Cell{31, 20});
+      const double radius_m = config.robot_radius_mm * 1e-3;
+      NavigatorState end = NavigatorState::navigating;
+      std::uint64_t now_us = 0;
+      while (end == NavigatorState::navigating && now_us < 300000000) {
+        now_us += periods_us[run];
+        const app::FirmwareTick t = loop.tick(now_us);
+        if (t.link_up) end = t.output.state;
+        REQUIRE(world.clearance_m(radius_m) > 0.0);
+      }
+      INFO("wheels stuck " << stuck << ", period " << periods_us[run] << " us");
+      REQUIRE(end == NavigatorState::no_path);
+      gave_up_s[run] = static_cast<double>(now_us) * 1e-6;
     }
-    REQUIRE(end == NavigatorState::no_path);
-    gave_up_s[run] = static_cast<double>(now_us) * 1e-6;
+    INFO("wheels stuck " << stuck << ": gave up after " << gave_up_s[0] << " s at 100 ms, " << gave_up_s[1]
+                         << " s at 50 ms, " << gave_up_s[2] << " s at 120 ms");
+    if (stuck) {
+      CHECK(gave_up_s[1] == Approx(gave_up_s[0]).margin(0.5));
+      CHECK(gave_up_s[2] == Approx(gave_up_s[0]).margin(0.5));
+    }
   }
-  INFO("gave up after " << gave_up_s[0] << " s at 100 ms, " << gave_up_s[1] << " s at 50 ms");
-  CHECK(gave_up_s[1] == Approx(gave_up_s[0]).epsilon(0.15));
 }

@@ -60,6 +60,20 @@ TEST_CASE("Each parameter rule names the rule that failed", "[core][params]") {
   CHECK(with([](HnnParams& p) { p.ku = 3.0; }) == ParamCheck::ok);
   CHECK(with([](HnnParams& p) { p.ku = 1e9; }) == ParamCheck::decay_too_steep);
   CHECK(with([](HnnParams& p) { p.ks = 1e9; }) == ParamCheck::decay_too_steep);
+  CHECK(with([](HnnParams& p) { p.keepout_radius_cells = -1; }) == ParamCheck::keepout_negative);
+  CHECK(with([](HnnParams& p) { p.keepout_strength = -1; }) == ParamCheck::keepout_negative);
+  CHECK(with([](HnnParams& p) { p.keepout_strength = std::nan(""); }) == ParamCheck::not_finite);
+  CHECK(with([](HnnParams& p) { p.keepout_radius_cells = 33; }) == ParamCheck::keepout_above_capacity);
+  CHECK(with([](HnnParams& p) {
+          p.keepout_radius_cells = 3.7;
+          p.keepout_strength = 10;
+        }) == ParamCheck::ok);
+  // The keep-out's penalty counts in the exponent budget, but only with a radius.
+  CHECK(with([](HnnParams& p) {
+          p.keepout_radius_cells = 3.7;
+          p.keepout_strength = 1e9;
+        }) == ParamCheck::decay_too_steep);
+  CHECK(with([](HnnParams& p) { p.keepout_strength = 1e9; }) == ParamCheck::ok);
 }
 
 TEST_CASE("A compact planner refuses a robot radius beyond its saturated distances", "[core][params]") {
@@ -72,6 +86,9 @@ TEST_CASE("A compact planner refuses a robot radius beyond its saturated distanc
   p.robot_radius_cells = 1.0;
   p.dsafe_cells = 16.0;
   CHECK(planner.set_params(p) == ParamCheck::dsafe_above_capacity);
+  p.dsafe_cells = 5.0;
+  p.keepout_radius_cells = 15.5;
+  CHECK(planner.set_params(p) == ParamCheck::keepout_above_capacity);
 }
 
 TEST_CASE("A planner refuses bad parameters and reports bad_params until fixed", "[core][params]") {

@@ -15,6 +15,7 @@
 #include "port_posix/cli/planner_capacity.h"
 #include "port_posix/maps/map_generators.h"
 #include "tests/support/catch.h"
+#include "tests/support/generated_maps.h"
 #include "tests/support/oracle.h"
 #include "tests/support/path_checks.h"
 
@@ -28,19 +29,6 @@ using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::c
 using CompactFpuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu>;
 using CompactKuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact, true>;
 using CompactFpuKuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu, true>;
-
-posix::GridMap generated_map(std::uint32_t seed) {
-  const int w = 20 + static_cast<int>(seed * 13 % (kSize - 19));
-  const int h = 20 + static_cast<int>(seed * 7 % (kSize - 19));
-  switch (seed % 3) {
-    case 0:
-      return posix::random_blocks_map(w, h, 0.10 + 0.05 * (seed % 4), seed);
-    case 1:
-      return posix::rooms_map(w, h, 5 + static_cast<int>(seed % 6), 1 + static_cast<int>(seed % 3), seed);
-    default:
-      return posix::random_rectangles_map(w, h, 8 + static_cast<int>(seed % 16), 8, seed);
-  }
-}
 
 // A robot's trail: random walks over free cells, each cell proven.
 template <typename P>
@@ -82,14 +70,12 @@ TEMPLATE_TEST_CASE("Unknown-space weights: no local maxima after 1, 2 sweeps and
     params.ku = seed % 3 == 0 ? 0.5 : (seed % 3 == 1 ? 1.0 : 3.0);
     params.ks = seed % 2 == 0 ? 5.0 : 0.0;
     REQUIRE(planner->set_params(params) == ParamCheck::ok);
-    const auto map = generated_map(seed);
+    const auto map = test::generated_map(seed, kSize);
     posix::load_obstacles(*planner, map);
     prove_random_trails(*planner, map, rng);
     for (int q = 0; q < 3; ++q) {
-      const Cell start = posix::nearest_free(map, static_cast<int>(rng() % static_cast<unsigned>(map.width)),
-                                             static_cast<int>(rng() % static_cast<unsigned>(map.height)));
-      const Cell goal = posix::nearest_free(map, static_cast<int>(rng() % static_cast<unsigned>(map.width)),
-                                            static_cast<int>(rng() % static_cast<unsigned>(map.height)));
+      const Cell start = test::random_free_cell(map, rng);
+      const Cell goal = test::random_free_cell(map, rng);
       if (start.x < 0 || goal.x < 0) continue;
       const bool reachable = std::isfinite(test::dijkstra_octile(map, start.x, start.y, goal.x, goal.y));
       for (int mode = 0; mode < 3; ++mode) {
@@ -123,7 +109,7 @@ TEMPLATE_TEST_CASE("Unknown-space weights: with every cell proven, ks = 0 paths 
   budget.until_converged = true;
   std::vector<double> ratios;
   for (std::uint32_t seed = 1; seed <= 120; ++seed) {
-    const auto map = generated_map(seed);
+    const auto map = test::generated_map(seed, kSize);
     posix::load_obstacles(*known, map);
     posix::load_obstacles(*paper, map);
     for (int y = 0; y < map.height; ++y)
