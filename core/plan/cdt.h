@@ -45,18 +45,12 @@ class ConstrainedDistance {
   // search runs to the end and start stays unreached.
   std::size_t compute(std::uint8_t* flags, Index target, std::size_t columns = Shape::kStride, std::size_t rows = H + 2,
                       Index start = Shape::kNoIndex, std::uint32_t classes_beyond_start = kWholeMap) {
-    // Four flag bytes at a time (the row pass runs over every cell).
-    constexpr std::uint32_t kNotReachedWord = ~(0x01010101u * cell_flag::kReached);
-    for (std::size_t y = 0; y < rows; ++y) {
-      std::uint8_t* row = flags + y * static_cast<std::size_t>(Shape::kStride);
-      std::size_t x = 0;
-      for (; x + 4 <= columns; x += 4) {
-        std::uint32_t word;
-        std::memcpy(&word, row + x, sizeof word);
-        word &= kNotReachedWord;
-        std::memcpy(row + x, &word, sizeof word);
-      }
-      for (; x < columns; ++x) row[x] = static_cast<std::uint8_t>(row[x] & ~cell_flag::kReached);
+    // A map as wide as the grid is one run of rows.
+    if (columns == static_cast<std::size_t>(Shape::kStride)) {
+      clear_reached(flags, rows * columns);
+    } else {
+      for (std::size_t y = 0; y < rows; ++y)
+        clear_reached(flags + y * static_cast<std::size_t>(Shape::kStride), columns);
     }
     order_count_ = 0;
     bounded_ = false;
@@ -112,6 +106,23 @@ class ConstrainedDistance {
     }
     order_count_ = count;
     return order_count_;
+  }
+
+  // Clears the reached bit of `count` flag bytes, eight at a time (this
+  // runs over every cell of the map).
+  static void clear_reached(std::uint8_t* flags, std::size_t count) {
+    constexpr std::uint32_t kNotReachedWord = ~(0x01010101u * cell_flag::kReached);
+    std::size_t x = 0;
+    for (; x + 8 <= count; x += 8) {
+      std::uint32_t low, high;
+      std::memcpy(&low, flags + x, sizeof low);
+      std::memcpy(&high, flags + x + 4, sizeof high);
+      low &= kNotReachedWord;
+      high &= kNotReachedWord;
+      std::memcpy(flags + x, &low, sizeof low);
+      std::memcpy(flags + x + 4, &high, sizeof high);
+    }
+    for (; x < count; ++x) flags[x] = static_cast<std::uint8_t>(flags[x] & ~cell_flag::kReached);
   }
 
   // Cells in the sweep order: every reachable cell, or with a bounded

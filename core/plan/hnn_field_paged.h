@@ -78,6 +78,7 @@ class PagedHnnField {
   void set_params(const HnnParams& params) {
     const CoefficientRule rule(params);
     diagonal_ = static_cast<float>(math::exp2(kDiagonalWeightExponent * rule.log2_b()));
+    diagonal_ext_ = ExtFloat::from_float(diagonal_);
     for (int mask = 0; mask < kDiagonalMaskCount; ++mask) {
       for (int k = 0; k < kDiagonalCount; ++k) diagonal_weight_[mask][k] = (mask & (1 << k)) ? diagonal_ : 0.0f;
     }
@@ -86,8 +87,8 @@ class PagedHnnField {
     for (std::size_t slot = 0; slot < kCoefficientCount; ++slot) {
       const double log2_coefficient = log2_coefficient_at<UnknownCost, kCoefficientHalf>(rule, slot);
       coefficient_exact_[slot] = ExtFloat::from_log2(log2_coefficient);
-      // A smaller coefficient could take a fast result below float's normal
-      // range; -1 sends such cells to the exact update.
+      // A smaller coefficient would take most fast results below float's
+      // normal range; -1 sends such cells to the exact update.
       coefficient_[slot] =
           log2_coefficient >= kFastCoefficientLog2 ? static_cast<float>(math::exp2(log2_coefficient)) : -1.0f;
     }
@@ -142,7 +143,7 @@ class PagedHnnField {
   ExtFloat contribution(std::size_t neighbour_index, int direction) const {
     const ExtFloat x = to_ext(neighbour_index);
     if (direction < kOrthogonalCount || x.is_zero()) return x;
-    return ext_multiply(x, ExtFloat::from_float(diagonal_));
+    return ext_multiply(x, diagonal_ext_);
   }
 
  private:
@@ -166,9 +167,13 @@ class PagedHnnField {
   static constexpr std::uint32_t kLowestBits = static_cast<std::uint32_t>(127 + kLowestExponent) << 23;
   static constexpr std::uint32_t kSpanBits = static_cast<std::uint32_t>(kTopExponent + 1 - kLowestExponent) << 23;
   static constexpr std::uint32_t kTopBits = static_cast<std::uint32_t>(127 + kTopExponent + 1) << 23;  // 2^123
-  // Fast results stay normal with coefficients from here up (2^-100 times
-  // a diagonal weight times this is far above 2^-126 for any usual b).
-  static constexpr double kFastCoefficientLog2 = -16.0;
+  // Coefficients from here up take the fast and seam updates. A result of
+  // theirs may fall below float's normal range (2^-100 times a diagonal
+  // weight times 2^-40 can), and such results take the exact update, so
+  // the bound only keeps that rare: the keep-out zone's coefficients
+  // (HnnParams::keepout_strength, about 2^-28 by default) stay fast.
+  static constexpr double kFastCoefficientLog2 = -40.0;
+  static constexpr std::uint32_t kSmallestNormalBits = 0x00800000u;  // 2^-126
 
   static std::uint32_t bits_of(float v) {
     std::uint32_t bits;
@@ -254,8 +259,9 @@ class PagedHnnField {
       // coefficient that needs the exact update (negative): one unsigned
       // compare covers all three.
       if (bits - kLowestBits >= kSpanBits) {
-        if (bits - 1u < kLowestBits - 1u) {
-          // Non-zero and below this page: the next page holds it exactly.
+        if (bits - kSmallestNormalBits < kLowestBits - kSmallestNormalBits) {
+          // Normal and below this page: the next page holds it exactly.
+          // (Zero, denormal, too large or a negative coefficient: exact.)
           max_rise = move_down<TrackRise>(i, updated, code, max_rise);
         } else {
           max_rise = update_exact<TrackRise>(i, flags, dist_sq[i], false, max_rise);
@@ -341,7 +347,9 @@ class PagedHnnField {
     const float sum = same + from_next_page(next);
     const float updated = sum * coefficient;  // in page `lowest`
     const std::uint32_t updated_bits = bits_of(updated);
-    if (updated_bits - 1u >= kTopBits) return update_exact<TrackRise>(i, flags, sq, false, max_rise);  // 0 or too large
+    // 0, denormal (digits lost) or too large: exact.
+    if (updated_bits - kSmallestNormalBits >= kTopBits - kSmallestNormalBits)
+      return update_exact<TrackRise>(i, flags, sq, false, max_rise);
     // The page: `lowest` when the value fits it, else the next one (where
     // it fits: it is below 2^-100 on `lowest`). A cell already on the next
     // page stays there while the value fits it (fewer seams move).
@@ -381,7 +389,7 @@ class PagedHnnField {
   // sum_j w0_ij x_j with every neighbour aligned exactly (ExtFloat).
   ExtFloat neighbour_sum(std::size_t i, std::uint8_t cell_flags, std::int32_t& reference) const {
     ExtFloat sum = ExtFloat::zero();
-    const ExtFloat diagonal = ExtFloat::from_float(diagonal_);
+    const ExtFloat diagonal = diagonal_ext_;
     for (int k = 0; k < kNeighbourCount; ++k) {
       if (k >= kOrthogonalCount && !diagonal_legal(cell_flags, k)) continue;
       const std::size_t j = neighbour(i, k);
@@ -427,9 +435,9 @@ class PagedHnnField {
     return max_rise;
   }
 
-  // A fast result below the page's range (a normal float: the neighbours
-  // it read hold at least 2^-100 and the coefficient at least 2^-16) goes
-  // to the next page, scaled by 2^192 exactly, when it beats the old value.
+  // A fast result below the page's range, a normal float (the caller
+  // checked), goes to the next page, scaled by 2^192 exactly, when it beats
+  // the old value.
   template <bool TrackRise>
   float move_down(std::size_t i, float updated, std::uint32_t code, float max_rise) {
     const float old = value_[i];
@@ -473,6 +481,7 @@ class PagedHnnField {
   ExtFloat coefficient_exact_[kCoefficientCount] = {};
   float diagonal_weight_[kDiagonalMaskCount][kDiagonalCount] = {};
   float diagonal_ = 1.0f;
+  ExtFloat diagonal_ext_ = ExtFloat::from_float(1.0f);  // the same, for exact updates and the ascent
   ExtFloat input_{};
   std::int32_t offset_ = 0;  // G
   // Pages given since clear(): while one only, no cell needs the check.

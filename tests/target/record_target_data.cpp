@@ -36,7 +36,7 @@ namespace {
 
 constexpr int kSize = firmware::kMapCells;
 constexpr std::uint64_t kSimStepUs = 10000;
-constexpr std::size_t kMaxTicks = 1500;  // 150 s: the way there explores the unknown office
+constexpr std::size_t kMaxTicks = 3000;  // 300 s: the way there explores the unknown office
 
 struct World {
   std::string name;
