@@ -128,6 +128,8 @@ fi
 label="${name:+$name, }$machine"
 echo "in the loop ($label): world ${world:-the bundled office}, $start -> $goal, $legs legs; simulator on port $port"
 mission="--start $start --goal $goal --legs $legs --leg-time $leg_time"
+# Created here: the background QEMU's redirection may come after tail opens it.
+: >"$work/firmware.log"
 timeout --kill-after=5 "$timeout_s" "$qemu" -M "$machine" -display none -monitor none \
   -serial "tcp:127.0.0.1:$port" -chardev stdio,id=sh0 -semihosting-config enable=on,target=native,chardev=sh0 \
   -icount shift=0 -kernel "$firmware" -append "$mission" >"$work/firmware.log" 2>&1 &

@@ -54,7 +54,7 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
   "  --margin-to-surface keep the margin to the nearest point of each obstacle cell wherever\n" \
   "                     there is room (the default): C-space to cell centres, the cells\n"      \
   "                     between a keep-out zone the path avoids unless the way round is\n"      \
-  "                     longer (README, \"The safety margin\")\n"                               \
+  "                     longer (README, \"The closed-loop campaign\")\n"                        \
   "  --margin-to-centre the margin to each obstacle cell's centre only (no keep-out zone)\n"    \
   "  --margin-strength S extra steps each cell of the keep-out zone costs (default 10)\n"       \
   "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"           \
