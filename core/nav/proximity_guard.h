@@ -32,7 +32,7 @@
 namespace safepath {
 
 struct ProximityGuardConfig {
-  double guard_margin_mm = 35.0;      // added to the robot radius: the closest the disc may come to an echo
+  double guard_margin_mm = 50.0;      // added to the robot radius: the closest the disc may come to an echo
   std::uint64_t keep_us = 4000000;    // how long an echo is remembered
   double max_echo_range_mm = 1500.0;  // farther echoes are not kept (they cannot matter within the horizon)
   double beam_core_rad = 0.13;        // the side points, half-way to the 15-degree flank

@@ -58,6 +58,6 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
   "  --margin-to-centre the margin to each obstacle cell's centre only (no keep-out zone)\n"    \
   "  --margin-strength S extra steps each cell of the keep-out zone costs (default 10)\n"       \
   "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"           \
-  "                     (the proximity guard; default 35)\n"
+  "                     (the proximity guard; default 50)\n"
 
 }  // namespace safepath::posix
