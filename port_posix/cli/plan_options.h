@@ -46,8 +46,7 @@ bool wants_firmware_config(int argc, char** argv, int first);
 
 // The robot's safety options, for the commands that drive it (demo, eval):
 // --margin-mm, --margin-to-surface, --margin-to-centre, --margin-strength,
-// --guard-mm. True
-// when `option` was one.
+// --guard-mm. True when `option` was one.
 bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator);
 #define SAFEPATH_ROBOT_OPTIONS_HELP                                                             \
   "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"              \

@@ -224,9 +224,9 @@ TEST_CASE("Firmware loop drives a directly wired robot through the HAL interface
   CHECK(world.translation_mm_s == 0.0);
 }
 
-// The patience durations are times, not tick counts: at a 50 ms period the
-// robot gives up on a goal inside a closed box after about as long as at
-// 100 ms (twice the ticks).
+// The patience durations are times, not tick counts: at 50 ms and 120 ms
+// periods the robot gives up on a goal inside a closed box after as long
+// as at 100 ms (twice and 0.83 times the ticks).
 TEST_CASE("Firmware loop: giving up takes the same time at any control period", "[app][loop]") {
   // The patience rules count time, not ticks. With the wheels stuck the
   // robot sees the same scene at every period, so only the rules' timing

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <vector>
 
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
@@ -27,29 +28,42 @@ using CompactPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::c
 using CompactFpuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu>;
 using CompactFpuKuPlanner = Planner<kSize, kSize, kSize * kSize, 15, PlannerMemory::compact_fpu, true>;
 
-// Whether the octile Dijkstra finds a path over the map's free cells that
-// are also clear of C-space (squared distance to every obstacle cell >=
-// ceil(radius^2)): the keep-out zone must not change that.
-bool reachable_in_cspace(const posix::GridMap& map, Cell start, Cell goal, double radius_cells) {
+// The map with C-space blocked (squared distance to the nearest obstacle
+// or outside cell below ceil(radius^2), by the brute-force EDT): a path
+// exists there exactly when the planner must find one, zone or not.
+posix::GridMap with_cspace_blocked(const posix::GridMap& map, double radius_cells) {
   posix::GridMap grown = map;
-  const int reach = static_cast<int>(std::ceil(radius_cells));
+  const std::vector<double> dist_sq = test::brute_force_edt(map);
   const double below = std::ceil(radius_cells * radius_cells);
-  for (int y = 0; y < map.height; ++y) {
-    for (int x = 0; x < map.width; ++x) {
-      if (map.is_blocked(x, y)) continue;
-      bool near = false;
-      for (int dy = -reach; dy <= reach && !near; ++dy) {
-        for (int dx = -reach; dx <= reach && !near; ++dx) {
-          const int nx = x + dx, ny = y + dy;
-          const bool wall = nx < 0 || ny < 0 || nx >= map.width || ny >= map.height || map.is_blocked(nx, ny);
-          near = wall && dx * dx + dy * dy < below;
-        }
-      }
-      if (near) grown.blocked[static_cast<std::size_t>(y) * map.width + x] = 1;
-    }
+  for (std::size_t i = 0; i < dist_sq.size(); ++i) {
+    if (dist_sq[i] < below) grown.blocked[i] = 1;
   }
+  return grown;
+}
+
+bool reachable(const posix::GridMap& grown, Cell start, Cell goal) {
   if (grown.is_blocked(start.x, start.y) || grown.is_blocked(goal.x, goal.y)) return false;
   return std::isfinite(test::dijkstra_octile(grown, start.x, start.y, goal.x, goal.y));
+}
+
+// Plans to convergence on a width x height map whose obstacles
+// `place_walls(planner)` sets, with ks = 0 and the given zone; the path's
+// cells go to `visit(cell)`.
+template <typename P, typename Walls, typename Visit>
+void converged_path_with_zone(P& planner, int width, int height, double radius_cells, double strength,
+                              Walls place_walls, Cell start, Cell goal, Visit visit) {
+  HnnParams params;
+  params.ks = 0.0;
+  params.keepout_radius_cells = radius_cells;
+  params.keepout_strength = strength;
+  REQUIRE(planner.set_params(params) == ParamCheck::ok);
+  planner.resize(width, height);
+  place_walls(planner);
+  SweepBudget budget;
+  budget.until_converged = true;
+  REQUIRE(planner.plan(start, goal, budget) == PlanStatus::ok);
+  REQUIRE(planner.count_cells_without_ascent() == 0);
+  for (std::size_t i = 0; i < planner.path().size(); ++i) visit(planner.path_cell(i));
 }
 
 }  // namespace
@@ -68,11 +82,12 @@ TEMPLATE_TEST_CASE("Keep-out zone: no local maxima after 1, 2 sweeps and converg
     REQUIRE(planner->set_params(params) == ParamCheck::ok);
     const auto map = test::generated_map(seed, kSize);
     posix::load_obstacles(*planner, map);
+    const posix::GridMap grown = with_cspace_blocked(map, params.robot_radius_cells);
     for (int q = 0; q < 3; ++q) {
       const Cell start = test::random_free_cell(map, rng);
       const Cell goal = test::random_free_cell(map, rng);
       if (start.x < 0 || goal.x < 0) continue;
-      const bool reachable = reachable_in_cspace(map, start, goal, params.robot_radius_cells);
+      const bool path_exists = reachable(grown, start, goal);
       for (int mode = 0; mode < 3; ++mode) {
         SweepBudget budget;
         budget.sweeps = mode == 0 ? 1 : 2;
@@ -81,15 +96,15 @@ TEMPLATE_TEST_CASE("Keep-out zone: no local maxima after 1, 2 sweeps and converg
         INFO("seed " << seed << " mode " << mode << " status " << to_string(status));
         REQUIRE_FALSE(planner->ascent_failed());
         if (status == PlanStatus::start_blocked || status == PlanStatus::goal_blocked) {
-          REQUIRE_FALSE(reachable);
+          REQUIRE_FALSE(path_exists);
           break;
         }
-        REQUIRE((status == PlanStatus::ok) == reachable);
-        if (!reachable) continue;
+        REQUIRE((status == PlanStatus::ok) == path_exists);
+        if (!path_exists) continue;
         REQUIRE(planner->count_cells_without_ascent() == 0);
         REQUIRE(test::path_problem(*planner, map, start, goal).empty());
       }
-      (reachable ? with_path : without_path) += 1;
+      (path_exists ? with_path : without_path) += 1;
     }
   }
   CHECK(with_path > 60);
@@ -104,19 +119,13 @@ TEMPLATE_TEST_CASE("Keep-out zone: a path keeps off a wall where there is room",
   auto planner = std::make_unique<TestType>();
   const Cell start{4, 1}, goal{40, 1};
   const auto cells_near_wall = [&](double strength) {
-    HnnParams params;
-    params.ks = 0.0;
-    params.keepout_radius_cells = 3.0;
-    params.keepout_strength = strength;
-    REQUIRE(planner->set_params(params) == ParamCheck::ok);
-    planner->resize(44, 20);
-    for (int x = 0; x < 44; ++x) planner->set_obstacle(Cell{x, 0}, true);
-    SweepBudget budget;
-    budget.until_converged = true;
-    REQUIRE(planner->plan(start, goal, budget) == PlanStatus::ok);
-    REQUIRE(planner->count_cells_without_ascent() == 0);
     int near = 0;
-    for (std::size_t i = 0; i < planner->path().size(); ++i) near += planner->path_cell(i).y < 3 ? 1 : 0;
+    converged_path_with_zone(
+        *planner, 44, 20, 3.0, strength,
+        [](TestType& p) {
+          for (int x = 0; x < 44; ++x) p.set_obstacle(Cell{x, 0}, true);
+        },
+        start, goal, [&near](Cell c) { near += c.y < 3 ? 1 : 0; });
     return near;
   };
   CHECK(cells_near_wall(0.0) == 37);  // the straight run at y = 1
@@ -131,23 +140,20 @@ TEMPLATE_TEST_CASE("Keep-out zone: a narrow passage is taken when the way round 
   auto planner = std::make_unique<TestType>();
   const Cell start{10, 8}, goal{10, 30};
   const auto through_slot = [&](double strength) {
-    HnnParams params;
-    params.ks = 0.0;
-    params.keepout_radius_cells = 2.0;
-    params.keepout_strength = strength;
-    REQUIRE(planner->set_params(params) == ParamCheck::ok);
-    planner->resize(44, 40);
-    for (int x = 0; x < 44; ++x) {
-      const bool slot = x == 10;
-      const bool gap = x >= 30 && x <= 39;
-      if (!slot && !gap) planner->set_obstacle(Cell{x, 19}, true);
-    }
-    SweepBudget budget;
-    budget.until_converged = true;
-    REQUIRE(planner->plan(start, goal, budget) == PlanStatus::ok);
-    REQUIRE(planner->count_cells_without_ascent() == 0);
     bool slot = false;
-    for (std::size_t i = 0; i < planner->path().size(); ++i) slot = slot || planner->path_cell(i) == Cell{10, 19};
+    converged_path_with_zone(
+        *planner, 44, 40, 2.0, strength,
+        [](TestType& p) {
+          for (int x = 0; x < 44; ++x) {
+            const bool in_slot = x == 10;
+            const bool in_gap = x >= 30 && x <= 39;
+            if (!in_slot && !in_gap) p.set_obstacle(Cell{x, 19}, true);
+          }
+        },
+        start, goal,
+        [&slot](Cell c) {
+          slot = slot || c == Cell{10, 19};
+        });
     return slot;
   };
   CHECK(through_slot(0.0));
