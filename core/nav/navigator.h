@@ -202,7 +202,9 @@ class Navigator {
     // The whole-map distance transform now, at set-up, so the control
     // loop's ticks only redo what their sonar readings changed.
     planner_.commit_map_edits();
-    for (double& r : last_range_mm_) r = 5000.0;  // nothing seen ahead yet
+    // Nothing seen ahead yet: no free distance (it grows by free_growth_mm
+    // per reading), so the first no-echo readings do not release full speed.
+    for (double& r : last_range_mm_) r = 0.0;
   }
   // The map pose at which the robot's odometry reads (0, 0, 0).
   void set_origin(const GridPose& origin) { origin_ = origin; }

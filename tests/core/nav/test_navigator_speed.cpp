@@ -2,6 +2,8 @@
 // at once but grows by at most free_growth_mm per reading, so a single
 // no-echo reading cannot release full speed; and driving consumes it until
 // the next reading.
+#include <cmath>
+
 #include "core/nav/navigator.h"
 #include "tests/support/catch.h"
 
@@ -64,7 +66,8 @@ TEST_CASE("Speed law: driving consumes a disc's free distance until its next rea
   const NavigatorConfig config;
   SonarReading reading{0, 900, 0, true};
   NavigatorInput in = start_with_one_disc(reading);
-  for (int tick = 0; tick < 3; ++tick) {
+  // From nothing known, 900 mm take six readings (150 mm each).
+  for (int tick = 0; tick < 8; ++tick) {
     in.now_us = 100000u * static_cast<unsigned>(tick);
     g_speed_navigator.tick(in);
   }
@@ -87,4 +90,22 @@ TEST_CASE("Speed law: driving consumes a disc's free distance until its next rea
   in.now_us += 100000;
   g_speed_navigator.tick(in);
   CHECK(g_speed_navigator.free_ahead_mm() == Approx(650.0));
+}
+
+// At the start nothing has been seen ahead: the free distance starts at
+// zero and grows by the bound per reading, so the first no-echo readings
+// cannot send the robot off at full speed into a corner its sonars miss.
+TEST_CASE("Speed law: the free distance starts at zero and grows by the bound per reading",
+          "[core][navigator][speed]") {
+  const NavigatorConfig config;
+  SonarReading reading{0, 5000, 0, true};  // no echo, every tick
+  NavigatorInput in = start_with_one_disc(reading);
+  for (int tick = 0; tick < 8; ++tick) {
+    in.now_us = 100000u * static_cast<unsigned>(tick);
+    const NavigatorOutput out = g_speed_navigator.tick(in);
+    const double grown_mm = config.free_growth_mm * (tick + 1);
+    CHECK(g_speed_navigator.free_ahead_mm() == Approx(grown_mm));
+    const double bound_mm_s = config.follower.free_distance_gain_per_s * (grown_mm - config.follower.stop_margin_mm);
+    CHECK(out.translation_mm_s <= std::fmax(bound_mm_s, 0.0) + 1.0);
+  }
 }
