@@ -61,6 +61,13 @@ struct NavigatorConfig {
   bool margin_to_surface = true;
   double surface_margin_strength = 10.0;
   double free_growth_mm = 150.0;  // a disc's free distance grows at most this per reading
+  // The way back on the robot's own trail: the follower takes the length
+  // of path ahead that runs on cells the robot's centre has been through
+  // (up to this far) as free distance when the sonars report less. The
+  // robot's body swept that space, so a short echo there is a phantom or a
+  // wall beside the trail (the proximity guard still stops the robot for
+  // any echo in its way). 0: the sonars alone.
+  double trail_credit_m = 3.0;
   // No path: turn in place this long to let the sonars re-examine the
   // surroundings (sonar artefacts fade as rays pass through them) before
   // giving up. Durations are measured from the ticks' times (now_us), so
@@ -446,8 +453,11 @@ class Navigator {
     while (ahead > 1 && !chord_free(planner_.path_cell(ahead))) --ahead;
     const Cell target = planner_.path_cell(ahead);
     const double res = config_.resolution_m;
-    const FollowerCommand cmd = follow(pose_, (target.x + 0.5) * res, (target.y + 0.5) * res, (goal.x + 0.5) * res,
-                                       (goal.y + 0.5) * res, free_ahead_mm(), config_.follower);
+    const double sonar_free_mm = free_ahead_mm();
+    const double trail_free_mm = trail_ahead_mm(path.size());
+    const FollowerCommand cmd =
+        follow(pose_, (target.x + 0.5) * res, (target.y + 0.5) * res, (goal.x + 0.5) * res, (goal.y + 0.5) * res,
+               trail_free_mm > sonar_free_mm ? trail_free_mm : sonar_free_mm, config_.follower);
     if (cmd.arrived) {
       state_ = NavigatorState::arrived;
       return;
@@ -470,6 +480,19 @@ class Navigator {
   bool forget_covers_map(double radius_m) const {
     const double w = static_cast<double>(W) * res_m(), h = static_cast<double>(H) * res_m();
     return radius_m * radius_m >= w * w + h * h;
+  }
+
+  // How far the path ahead runs on the robot's own trail (mm, one cell per
+  // step, so a diagonal counts short; up to trail_credit_m): space its
+  // body has been through.
+  double trail_ahead_mm(std::size_t path_cells) const {
+    const double credit_cells = config_.trail_credit_m / config_.resolution_m;
+    if (!(credit_cells >= 1.0)) return 0.0;
+    std::size_t n = path_cells;
+    if (credit_cells < static_cast<double>(n)) n = static_cast<std::size_t>(credit_cells) + 1;
+    std::size_t k = 1;
+    while (k < n && planner_.proven(planner_.path_cell(k))) ++k;
+    return static_cast<double>(k - 1) * config_.resolution_m * 1e3;
   }
 
   // The cells within 0.75 cell of the robot's centre (cell units): the

@@ -6,7 +6,7 @@ execute_process(COMMAND ${RECORDER} ${OUT} RESULT_VARIABLE result)
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "the recorder failed (${result})")
 endif()
-foreach(name worlds.h recorded_run.h fixed_point/planner_cases.h fpu/planner_cases.h)
+foreach(name worlds.h fixed_point/recorded_run.h fpu/recorded_run.h fixed_point/planner_cases.h fpu/planner_cases.h)
   execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${OUT}/${name} ${COMMITTED}/${name} RESULT_VARIABLE differ)
   if(differ)
     message(FATAL_ERROR "tests/target/data/${name} is not what the host computes now; if the change is intended, "

@@ -3,10 +3,12 @@
 //   fixed_point/planner_cases.h, fpu/planner_cases.h
 //                    - queries and the host's paths, per firmware potential
 //                      (cores without an FPU; with a single-precision FPU);
-//   recorded_run.h   - the firmware tick in closed loop with the simulated
+//   fixed_point/recorded_run.h, fpu/recorded_run.h
+//                    - the firmware tick in closed loop with the simulated
 //                      Pioneer (office world, S to G): the robot's bytes and
-//                      the host's decoding and decisions, tick by tick, the
-//                      same for both potentials (checked here).
+//                      the host's decoding and decisions, tick by tick, per
+//                      potential (their arithmetic differs, so a tie between
+//                      two steps can go either way and the runs part).
 // Usage: safepath_record_target_data OUTPUT_DIR. The host test
 // target_data_current re-records and compares with the committed files, so
 // a change in the core that alters a decision fails until they are
@@ -219,20 +221,14 @@ int main(int argc, char** argv) {
   if (argc != 2 || std::string(argv[1]) == "--help") {
     std::fprintf(argc == 2 ? stdout : stderr,
                  "usage: safepath_record_target_data OUTPUT_DIR\n"
-                 "Writes worlds.h, recorded_run.h and {fixed_point,fpu}/planner_cases.h for tests/target.\n");
+                 "Writes worlds.h and {fixed_point,fpu}/{recorded_run,planner_cases}.h for tests/target.\n");
     return argc == 2 ? 0 : 2;
   }
   const std::string dir = argv[1];
-  // One run for both potentials: each core must make the decisions of this
-  // one recording. Should they ever drive differently, say so.
-  const std::string run = recorded_run<PlannerMemory::compact>();
-  if (run != recorded_run<PlannerMemory::compact_fpu>()) {
-    std::fprintf(stderr,
-                 "record_target_data: the fixed-point and paged-float potentials no longer drive the office "
-                 "run alike; record a run per potential (tests/target/target_tests.cpp includes one)\n");
-    return 1;
-  }
-  const bool written = write_file(dir + "/worlds.h", world_bitmaps()) && write_file(dir + "/recorded_run.h", run) &&
+  // One run per potential: each core must make the decisions of its own.
+  const bool written = write_file(dir + "/worlds.h", world_bitmaps()) &&
+                       write_file(dir + "/fixed_point/recorded_run.h", recorded_run<PlannerMemory::compact>()) &&
+                       write_file(dir + "/fpu/recorded_run.h", recorded_run<PlannerMemory::compact_fpu>()) &&
                        write_file(dir + "/fixed_point/planner_cases.h", planner_cases<PlannerMemory::compact>()) &&
                        write_file(dir + "/fpu/planner_cases.h", planner_cases<PlannerMemory::compact_fpu>());
   if (!written) {

@@ -14,14 +14,14 @@
 #include <cstdint>
 
 #include "core/app/firmware_config.h"
-// The paths of this core's potential (firmware_config.h); the recorded
-// run is the same for both.
+// The paths and the recorded run of this core's potential (firmware_config.h).
 #if SAFEPATH_FIRMWARE_FPU
 #include "tests/target/data/fpu/planner_cases.h"
+#include "tests/target/data/fpu/recorded_run.h"
 #else
 #include "tests/target/data/fixed_point/planner_cases.h"
+#include "tests/target/data/fixed_point/recorded_run.h"
 #endif
-#include "tests/target/data/recorded_run.h"
 #include "tests/target/replay_port.h"
 #include "toolchain/startup/instruction_counter.h"
 #include "toolchain/startup/semihosting.h"

@@ -109,3 +109,46 @@ TEST_CASE("Speed law: the free distance starts at zero and grows by the bound pe
     CHECK(out.translation_mm_s <= std::fmax(bound_mm_s, 0.0) + 1.0);
   }
 }
+
+// The way back on the robot's own trail: the space its body has been
+// through vouches for the path ahead, so a short echo ahead (a phantom the
+// sonar keeps hearing where the robot has already driven) does not hold
+// it to the sonar's speed; off the trail the same echo does.
+TEST_CASE("Speed law: a path on the robot's trail is driven faster than the sonar's free distance allows",
+          "[core][navigator][speed]") {
+  const NavigatorConfig config;
+  const double sonar_bound_mm_s = config.follower.free_distance_gain_per_s * (400.0 - config.follower.stop_margin_mm);
+  // Out: 1.5 m along +x in 25 mm steps, nothing heard.
+  SonarReading reading{0, 5000, 0, true};
+  NavigatorInput in = start_with_one_disc(reading);
+  std::uint64_t now_us = 0;
+  for (int step = 0; step <= 60; ++step, now_us += 100000) {
+    in.now_us = now_us;
+    in.drive.odometry.x_mm = 25.0 * step;
+    g_speed_navigator.tick(in);
+  }
+  // Turned round in place, sent back to the start; an echo 400 mm ahead.
+  in.drive.odometry.theta_deg = 180.0;
+  g_speed_navigator.set_goal(Cell{16, 50});
+  reading.range_mm = 400;
+  NavigatorOutput back;
+  for (int tick = 0; tick < 5; ++tick, now_us += 100000) {
+    in.now_us = now_us;
+    back = g_speed_navigator.tick(in);
+  }
+  REQUIRE(back.state == NavigatorState::navigating);
+  REQUIRE(g_speed_navigator.free_ahead_mm() == Approx(400.0));
+  CHECK(back.translation_mm_s > sonar_bound_mm_s + 50.0);
+  CHECK(back.translation_mm_s <= config.follower.max_speed_mm_s);
+
+  // The same echo with no trail ahead: the sonar's speed.
+  SonarReading fresh_reading{0, 400, 0, true};
+  NavigatorInput fresh = start_with_one_disc(fresh_reading);
+  NavigatorOutput out;
+  for (int tick = 0; tick < 5; ++tick) {
+    fresh.now_us = 100000u * static_cast<unsigned>(tick);
+    out = g_speed_navigator.tick(fresh);
+  }
+  REQUIRE(out.state == NavigatorState::navigating);
+  CHECK(out.translation_mm_s <= sonar_bound_mm_s + 1.0);
+}
