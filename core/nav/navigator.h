@@ -62,11 +62,13 @@ struct NavigatorConfig {
   double surface_margin_strength = 10.0;
   double free_growth_mm = 150.0;  // a disc's free distance grows at most this per reading
   // The way back on the robot's own trail: the follower takes the length
-  // of path ahead that runs on cells the robot's centre has been through
-  // (up to this far) as free distance when the sonars report less. The
-  // robot's body swept that space, so a short echo there is a phantom or a
-  // wall beside the trail (the proximity guard still stops the robot for
-  // any echo in its way). 0: the sonars alone.
+  // of path ahead that runs on cells the robot's body has covered (the
+  // HIMM trail, cells wholly inside the disc where it stood; up to this
+  // far) as free distance when the sonars report less. The body swept that
+  // space, so a short echo there is a phantom or a wall beside the trail
+  // (the proximity guard still stops the robot for any echo in its way,
+  // and C-space keeps the path off every obstacle the map holds). 0: the
+  // sonars alone.
   double trail_credit_m = 3.0;
   // No path: turn in place this long to let the sonars re-examine the
   // surroundings (sonar artefacts fade as rays pass through them) before
@@ -484,16 +486,19 @@ class Navigator {
 
   // How far the path ahead runs on the robot's own trail (mm, one cell per
   // step, so a diagonal counts short; up to trail_credit_m): space its
-  // body has been through.
+  // body has covered.
   double trail_ahead_mm(std::size_t path_cells) const {
     const double credit_cells = config_.trail_credit_m / config_.resolution_m;
     if (!(credit_cells >= 1.0)) return 0.0;
     std::size_t n = path_cells;
     if (credit_cells < static_cast<double>(n)) n = static_cast<std::size_t>(credit_cells) + 1;
     std::size_t k = 1;
-    while (k < n && planner_.proven(planner_.path_cell(k))) ++k;
+    while (k < n && swept(planner_.path_cell(k))) ++k;
     return static_cast<double>(k - 1) * config_.resolution_m * 1e3;
   }
+
+  // The robot's body has covered this cell (a trail cell of the HIMM map).
+  bool swept(Cell c) const { return HimmGrid<W, H>::inside(c.x, c.y) && himm_.trail(c.x, c.y); }
 
   // The cells within 0.75 cell of the robot's centre (cell units): the
   // centre's trail, thick enough that its diagonal steps stay legal.

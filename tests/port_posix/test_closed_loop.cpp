@@ -187,26 +187,30 @@ TEST_CASE("A front sonar stuck at 0 mm is marked dead and the robot still reache
 
 TEST_CASE("Closed loop: the surface margin is a keep-out zone, so a passage it would close stays open",
           "[posix][closed_loop][margin]") {
-  // The office from its right edge to the left rooms, with the harsh sonar
-  // (seed 2): phantoms beside the walls close the 0.9 m passage by the
-  // pillar when the surface rule's cells are blocked (C-space of radius
-  // sqrt(13.5) cells: a 117 mm margin to cell centres blocks the same
-  // cells), and that run does not get there. As a keep-out zone over the
-  // centre rule's C-space the passage stays open.
+  // The office from its right edge to the left rooms, with the harsh sonar:
+  // phantoms beside the walls close the 0.9 m passage by the pillar when
+  // the surface rule's cells are blocked (C-space of radius sqrt(13.5)
+  // cells: a 117 mm margin to cell centres blocks the same cells), and
+  // that run does not get there (of seeds 1 to 10, 4, 5, 8 and 10 fail so,
+  // with the trail credit of 2026-12-19; 4 and 10 end in no_path). As a
+  // keep-out zone over the centre rule's C-space the passage stays open:
+  // every one of the ten gets there.
   const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
   REQUIRE(office.ok);
-  ExperimentOptions options;
-  options.sonar_faults = true;
-  options.sim_seed = 2;
-  REQUIRE(options.navigator.margin_to_surface);  // the default
-  const ExperimentReport zone = run_experiment(office.map, {94, 11}, {8, 37}, options);
-  INFO("keep-out zone: " << zone.status);
-  CHECK(zone.status == "reached");
-  CHECK(zone.collisions == 0);
-  options.navigator.margin_to_surface = false;
-  options.navigator.clearance_margin_mm = std::sqrt(13.5) * 100.0 - 250.0 + 0.1;
-  const ExperimentReport blocked = run_experiment(office.map, {94, 11}, {8, 37}, options);
-  INFO("the surface rule's cells blocked: " << blocked.status);
-  CHECK(blocked.status != "reached");
-  CHECK(blocked.collisions == 0);
+  for (const std::uint32_t seed : {4u, 10u}) {
+    ExperimentOptions options;
+    options.sonar_faults = true;
+    options.sim_seed = seed;
+    REQUIRE(options.navigator.margin_to_surface);  // the default
+    const ExperimentReport zone = run_experiment(office.map, {94, 11}, {8, 37}, options);
+    INFO("seed " << seed << ", keep-out zone: " << zone.status);
+    CHECK(zone.status == "reached");
+    CHECK(zone.collisions == 0);
+    options.navigator.margin_to_surface = false;
+    options.navigator.clearance_margin_mm = std::sqrt(13.5) * 100.0 - 250.0 + 0.1;
+    const ExperimentReport blocked = run_experiment(office.map, {94, 11}, {8, 37}, options);
+    INFO("the surface rule's cells blocked: " << blocked.status);
+    CHECK(blocked.status != "reached");
+    CHECK(blocked.collisions == 0);
+  }
 }
