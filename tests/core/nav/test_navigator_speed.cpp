@@ -1,7 +1,8 @@
 // The speed law does not trust one reading: a disc's free distance shrinks
-// at once but grows by at most free_growth_mm per reading, so a single
-// no-echo reading cannot release full speed; and driving consumes it until
-// the next reading.
+// at once but grows by at most free_growth_mm per reading, from zero at the
+// start, so a single no-echo reading cannot release full speed; driving
+// consumes it until the next reading; and the path ahead on the robot's own
+// trail counts as free (the trail credit).
 #include <cmath>
 
 #include "core/nav/navigator.h"
