@@ -28,6 +28,17 @@ NavigatorInput start_with_one_disc(const SonarReading& reading) {
   in.mount_count = 1;
   return in;
 }
+
+// `ticks` more ticks of the navigator, 0.1 s apart after in.now_us (the
+// first at in.now_us itself when `from_start`); the last one's output.
+NavigatorOutput run_ticks(NavigatorInput& in, int ticks, bool from_start = false) {
+  NavigatorOutput out;
+  for (int tick = 0; tick < ticks; ++tick) {
+    if (tick > 0 || !from_start) in.now_us += 100000;
+    out = g_speed_navigator.tick(in);
+  }
+  return out;
+}
 }  // namespace
 
 TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most the bound",
@@ -36,11 +47,7 @@ TEST_CASE("Speed law: one no-echo reading raises the commanded speed by at most 
   SonarReading reading{0, 600, 0, true};
   NavigatorInput in = start_with_one_disc(reading);
   // An obstacle 600 mm ahead, seen for a while.
-  NavigatorOutput out;
-  for (int tick = 0; tick < 5; ++tick) {
-    in.now_us = 100000u * static_cast<unsigned>(tick);
-    out = g_speed_navigator.tick(in);
-  }
+  NavigatorOutput out = run_ticks(in, 5, true);
   REQUIRE(out.state == NavigatorState::navigating);
   CHECK(g_speed_navigator.free_ahead_mm() == Approx(600.0));
   const int before = out.translation_mm_s;
@@ -68,10 +75,7 @@ TEST_CASE("Speed law: driving consumes a disc's free distance until its next rea
   SonarReading reading{0, 900, 0, true};
   NavigatorInput in = start_with_one_disc(reading);
   // From nothing known, 900 mm take six readings (150 mm each).
-  for (int tick = 0; tick < 8; ++tick) {
-    in.now_us = 100000u * static_cast<unsigned>(tick);
-    g_speed_navigator.tick(in);
-  }
+  run_ticks(in, 8, true);
   REQUIRE(g_speed_navigator.free_ahead_mm() == Approx(900.0));
   // No readings arrive; odometry says the robot drove 120 mm, then 80 mm more.
   in.reading_count = 0;
@@ -132,24 +136,24 @@ TEST_CASE("Speed law: a path on the robot's trail is driven faster than the sona
   in.drive.odometry.theta_deg = 180.0;
   g_speed_navigator.set_goal(Cell{16, 50});
   reading.range_mm = 400;
-  NavigatorOutput back;
-  for (int tick = 0; tick < 5; ++tick, now_us += 100000) {
-    in.now_us = now_us;
-    back = g_speed_navigator.tick(in);
-  }
+  in.now_us = now_us;
+  const NavigatorOutput back = run_ticks(in, 5, true);
   REQUIRE(back.state == NavigatorState::navigating);
   REQUIRE(g_speed_navigator.free_ahead_mm() == Approx(400.0));
   CHECK(back.translation_mm_s > sonar_bound_mm_s + 50.0);
   CHECK(back.translation_mm_s <= config.follower.max_speed_mm_s);
+  // The credit never overrides the guard: an echo within the guard's
+  // radius ahead (100 mm from the disc, 266 mm from the centre) stops the
+  // robot on the trail as anywhere.
+  reading.range_mm = 100;
+  const NavigatorOutput blocked = run_ticks(in, 1);
+  REQUIRE(blocked.state == NavigatorState::navigating);
+  CHECK(blocked.translation_mm_s == 0);
 
   // The same echo with no trail ahead: the sonar's speed.
   SonarReading fresh_reading{0, 400, 0, true};
   NavigatorInput fresh = start_with_one_disc(fresh_reading);
-  NavigatorOutput out;
-  for (int tick = 0; tick < 5; ++tick) {
-    fresh.now_us = 100000u * static_cast<unsigned>(tick);
-    out = g_speed_navigator.tick(fresh);
-  }
+  const NavigatorOutput out = run_ticks(fresh, 5, true);
   REQUIRE(out.state == NavigatorState::navigating);
   CHECK(out.translation_mm_s <= sonar_bound_mm_s + 1.0);
 }
