@@ -9,11 +9,17 @@
 
 using namespace safepath;
 
-TEST_CASE("CDT order lists exactly the reachable cells by non-decreasing 4-connected BFS distance", "[core][cdt]") {
-  auto planner = std::make_unique<Planner<48, 48>>();
-  for (std::uint32_t seed = 1; seed <= 80; ++seed) {
-    const auto map =
-        seed % 2 ? posix::random_blocks_map(48, 48, 0.3, seed) : posix::maze_map(48, 48, 1 + seed % 3, seed);
+namespace {
+
+// Seeds 1-80 are random blocks and mazes; seed 0 is the open map, whose
+// queue fills the whole grid (the host search's one slot of slack).
+template <typename P>
+void check_cdt_order(P& planner_object) {
+  P* const planner = &planner_object;
+  for (std::uint32_t seed = 0; seed <= 80; ++seed) {
+    const auto map = seed == 0       ? posix::GridMap{48, 48, std::vector<std::uint8_t>(48 * 48, 0)}
+                     : seed % 2 != 0 ? posix::random_blocks_map(48, 48, 0.3, seed)
+                                     : posix::maze_map(48, 48, 1 + seed % 3, seed);
     const Cell goal = posix::nearest_free(map, static_cast<int>(seed % 48), static_cast<int>(seed * 5 % 48));
     posix::load_obstacles(*planner, map);
     planner->commit_map_edits();
@@ -43,6 +49,17 @@ TEST_CASE("CDT order lists exactly the reachable cells by non-decreasing 4-conne
       listed[i] = 1;
       previous_class = dist[i];
     }
+  }
+}
+
+}  // namespace
+
+// The fast layout's search is the host's (interleaved classes, branch-free
+// visits); the compact layouts' is the microcontrollers'.
+TEST_CASE("CDT order lists exactly the reachable cells by non-decreasing 4-connected BFS distance", "[core][cdt]") {
+  SECTION("host search (fast layout)") { check_cdt_order(*std::make_unique<Planner<48, 48>>()); }
+  SECTION("microcontroller search (compact layout)") {
+    check_cdt_order(*std::make_unique<Planner<48, 48, 48 * 48, 15, PlannerMemory::compact>>());
   }
 }
 
