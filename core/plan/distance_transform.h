@@ -25,7 +25,11 @@ struct DistanceTransformTraits {
 // the saturation (at most the type's maximum; set_saturation) means "at
 // least that far" (compact planners use bytes, saturated just beyond the
 // distances their parameters read).
-template <int W, int H, typename DistSqT = typename DistanceTransformTraits<W, H>::DistSq>
+//
+// ForHost: finish rows whose nearest columns lie close by in 16-bit lanes
+// (row_by_lanes), which a host's SIMD unit runs 8 cells at a time; a
+// microcontroller would only pay the extra passes and the flash.
+template <int W, int H, typename DistSqT = typename DistanceTransformTraits<W, H>::DistSq, bool ForHost = false>
 class DistanceTransform {
  public:
   using Shape = GridShape<W, H>;
@@ -70,9 +74,20 @@ class DistanceTransform {
     for (std::int32_t y = 0; y < kRows; ++y) {
       DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
       std::int64_t column_sum = 0;
+      // Hosts: how many columns lie further than kLaneReach (a sum, so the
+      // loop still vectorises).
+      std::int32_t far_columns = 0;
       for (std::int32_t x = 0; x < kColumns; ++x) {
         column_distance_[x] = static_cast<std::int32_t>(row[x]);
         column_sum += column_distance_[x];
+        if constexpr (ForHost) far_columns += column_distance_[x] > kLaneReach ? 1 : 0;
+      }
+      if constexpr (ForHost) {
+        // A row with more than kLaneReach far columns has cells far from
+        // every near one, or many far runs: such rows seldom finish within
+        // the lanes' steps (on Milan_1_1024 trying them cost more than the
+        // steps saved), so they go straight to the other passes.
+        if (far_columns <= kLaneReach && row_by_lanes(row, kColumns)) continue;
       }
       if (column_sum <= kWindowBudget * kColumns) {
         row_by_window(row, kColumns);
@@ -156,6 +171,50 @@ class DistanceTransform {
   }
 
  private:
+  // The row pass as whole-row steps: for d = 1, 2, ... every cell takes
+  // min(best, d^2 + g(x - d)^2, d^2 + g(x + d)^2), which stops being able to
+  // lower any cell once d^2 reaches the row's largest best. Exact when it
+  // stops within kLaneReach steps (returns true); otherwise the row is left
+  // to the other passes (returns false). Squares above kLaneFar are held as
+  // kLaneFar, which a finished row never reads: its largest best is below
+  // kLaneReach^2, so every cell's best came from an unclamped candidate.
+  static constexpr std::int32_t kLaneReach = 32;
+  static constexpr std::int16_t kLaneFar = 16383;  // + kLaneReach^2 fits int16
+  static constexpr std::int32_t kLanePad = kLaneReach + 1;
+  static_assert(kLaneReach * kLaneReach < kLaneFar, "a finished row's bests must lie below the clamp");
+  bool row_by_lanes(DistSq* row, const std::int32_t columns) {
+    // Columns beyond the row read as far (the wall ring ends every row).
+    std::int16_t* const square = lane_square_ + kLanePad;
+    for (std::int32_t x = -kLanePad; x < 0; ++x) square[x] = kLaneFar;
+    for (std::int32_t x = columns; x < columns + kLanePad; ++x) square[x] = kLaneFar;
+    std::int16_t top = 0;
+    for (std::int32_t x = 0; x < columns; ++x) {
+      const std::int32_t g = column_distance_[x];
+      square[x] = static_cast<std::int16_t>(g < 128 ? g * g : kLaneFar);  // 127^2 < kLaneFar
+      lane_best_[x] = square[x];
+      top = square[x] > top ? square[x] : top;
+    }
+    std::int32_t d = 1;
+    for (; d <= kLaneReach && d * d < top; ++d) {
+      const std::int16_t d_square = static_cast<std::int16_t>(d * d);
+      const std::int16_t* __restrict left = square - d;
+      const std::int16_t* __restrict right = square + d;
+      std::int16_t* __restrict best = lane_best_;
+      std::int16_t next_top = 0;
+      for (std::int32_t x = 0; x < columns; ++x) {
+        const std::int16_t nearer = left[x] < right[x] ? left[x] : right[x];
+        const std::int16_t candidate = static_cast<std::int16_t>(nearer + d_square);
+        const std::int16_t b = candidate < best[x] ? candidate : best[x];
+        best[x] = b;
+        next_top = b > next_top ? b : next_top;
+      }
+      top = next_top;
+    }
+    if (d * d < top) return false;
+    for (std::int32_t x = 0; x < columns; ++x) row[x] = saturate(lane_best_[x]);
+    return true;
+  }
+
   // Only x' with |x - x'| < g(x) can beat g(x)^2, and the border columns
   // (g = 0) bound the search at the row ends. Writes row[first..last].
   // Saturating transforms first find, per column, how far the nearest
@@ -273,6 +332,11 @@ class DistanceTransform {
   DistSq window_row_[kWindowColumns] = {};
   std::int32_t column_square_[Shape::kStride] = {};
   std::int32_t near_gap_[kWindowColumns] = {};  // saturating transforms only
+  // row_by_lanes' squares (with kLanePad far cells either side) and bests
+  // (hosts only; one element otherwise).
+  static constexpr std::size_t kLaneColumns = ForHost ? Shape::kStride + 2 * kLanePad : 1;
+  std::int16_t lane_square_[kLaneColumns] = {};
+  std::int16_t lane_best_[kLaneColumns] = {};
   std::int32_t envelope_site_[Shape::kStride] = {};
   std::int32_t envelope_start_[Shape::kStride] = {};
 };

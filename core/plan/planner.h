@@ -556,7 +556,7 @@ class Planner {
   std::uint8_t flags_[Shape::kPaddedCells] = {};
   std::uint8_t free_rows_[3][Shape::kStride] = {};  // scratch rows for update_map
   DistSq dist_sq_[Shape::kPaddedCells] = {};
-  DistanceTransform<W, H, DistSq> edt_;
+  DistanceTransform<W, H, DistSq, Memory == PlannerMemory::fast> edt_;
   // Compact planners are for microcontrollers: no interleaved classes.
   ConstrainedDistance<W, H, Memory == PlannerMemory::fast> cdt_;
   typename Storage::Field field_;

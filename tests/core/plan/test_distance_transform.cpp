@@ -74,6 +74,53 @@ TEST_CASE("EDT is exact on open maps too (lower-envelope rows)", "[core][edt]") 
   }
 }
 
+TEST_CASE("EDT is exact where the nearest obstacle is more than 32 cells away (rows the host's lanes leave)",
+          "[core][edt]") {
+  // The fast layout finishes a row in 16-bit lanes only when no cell is
+  // further than 32 cells from its nearest obstacle, and tries only rows
+  // with at most 32 columns further than that. These maps hold cells up to
+  // 45 cells away, in rows of both kinds: they must fall back and be exact.
+  auto planner = std::make_unique<Planner<100, 90>>();
+  std::mt19937 rng(7);
+  for (std::uint32_t seed = 0; seed <= 4; ++seed) {
+    // Open, then with 6 * seed obstacles within 8 cells of the map's edge.
+    posix::GridMap map{100, 90, std::vector<std::uint8_t>(100 * 90, 0)};
+    if (seed == 4) {
+      // Row 40 of 81: columns 34-65 open (41 cells from the edge), column
+      // 17 blocked there, every other column blocked 32 rows above and
+      // below. Only 32 columns are far, yet cell (50, 40)'s nearest
+      // obstacle (column 17, 33 cells) lies beyond the lanes' 32 steps.
+      map = posix::GridMap{100, 81, std::vector<std::uint8_t>(100 * 81, 0)};
+      const auto block = [&map](int x, int y) { map.blocked[static_cast<std::size_t>(y) * 100 + x] = 1; };
+      for (int x = 0; x < 100; ++x) {
+        if (x >= 34 && x < 66) continue;
+        block(x, 8);
+        block(x, 72);
+      }
+      block(17, 40);
+    }
+    for (std::uint32_t k = 0; seed < 4 && k < 6 * seed; ++k) {
+      const int along = static_cast<int>(rng() % 90);
+      const int depth = static_cast<int>(rng() % 8);
+      const bool vertical_edge = rng() % 2 == 0;
+      const int x = vertical_edge ? (rng() % 2 ? depth : 99 - depth) : along;
+      const int y = vertical_edge ? along : (rng() % 2 ? depth : 89 - depth);
+      map.blocked[static_cast<std::size_t>(y) * 100 + x] = 1;
+    }
+    posix::load_obstacles(*planner, map);
+    planner->commit_map_edits();
+    const auto expected = test::brute_force_edt(map);
+    REQUIRE(*std::max_element(expected.begin(), expected.end()) > 32.0 * 32.0);
+    for (int y = 0; y < map.height; ++y) {
+      for (int x = 0; x < 100; ++x) {
+        INFO("seed " << seed << " cell " << x << "," << y);
+        REQUIRE(planner->clearance(Cell{x, y}) * planner->clearance(Cell{x, y}) ==
+                Approx(expected[static_cast<std::size_t>(y) * 100 + x]).margin(1e-9));
+      }
+    }
+  }
+}
+
 TEST_CASE("Compact planners' windowed map updates equal a full recompute after every edit", "[core][edt]") {
   constexpr int kW = 120, kH = 90;
   using Compact = Planner<kW, kH, kW * kH, 15, PlannerMemory::compact>;
