@@ -13,16 +13,21 @@ option(SAFEPATH_SANITIZE "Build with ASan and UBSan" OFF)
 option(SAFEPATH_FUZZ "Build the libFuzzer harnesses (Clang; the fuzz preset)" OFF)
 
 # Host builds use the compiler's default instruction set, so a binary or a
-# library built here runs on any x86-64. For benchmarks build with the
-# machine's own (-DSAFEPATH_HOST_ARCH=native, the host-native preset): the
+# library built here runs on any x86-64; with GCC the planner's hot loops
+# carry an AVX2 clone that the loader picks where the CPU has it (the
 # sweep's four-lane integer min/max need SSE4.1 and the map passes
-# vectorise wider with AVX2.
+# vectorise wider with AVX2). -DSAFEPATH_HOST_ARCH=native (the host-native
+# preset) builds everything for the machine's own instead.
 # Results are bit-identical whatever the choice (-ffp-contract=off, fixed
 # lane order).
 if(NOT CMAKE_CROSSCOMPILING AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set(SAFEPATH_HOST_ARCH "" CACHE STRING "-march for host builds (empty: compiler default; native for benchmarks)")
   if(SAFEPATH_HOST_ARCH)
     add_compile_options(-march=${SAFEPATH_HOST_ARCH})
+  else()
+    # The planner's hot loops also get an AVX2 clone, picked at load time
+    # (core/plan/host_clones.h).
+    add_compile_definitions(SAFEPATH_HOST_CLONES=1)
   endif()
 endif()
 

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/plan/grid.h"
+#include "core/plan/host_clones.h"
 
 namespace safepath {
 
@@ -43,8 +44,8 @@ class DistanceTransform {
   // top-left `columns` x `rows` of the padded grid are transformed: a map
   // smaller than W x H is walled in by obstacle cells at its own edge, so
   // nothing beyond can be nearer (defaults: the whole grid).
-  void compute(const std::uint8_t* flags, DistSq* dist_sq, std::int32_t columns = Shape::kStride,
-               std::int32_t rows = H + 2) {
+  SAFEPATH_HOT_LOOP void compute(const std::uint8_t* flags, DistSq* dist_sq, std::int32_t columns = Shape::kStride,
+                                 std::int32_t rows = H + 2) {
     constexpr std::int32_t kStride = Shape::kStride;
     const std::int32_t kRows = rows;
     // A local copy: stores through dist_sq could alias a member.
@@ -182,7 +183,7 @@ class DistanceTransform {
   static constexpr std::int16_t kLaneFar = 16383;  // + kLaneReach^2 fits int16
   static constexpr std::int32_t kLanePad = kLaneReach + 1;
   static_assert(kLaneReach * kLaneReach < kLaneFar, "a finished row's bests must lie below the clamp");
-  bool row_by_lanes(DistSq* row, const std::int32_t columns) {
+  SAFEPATH_HOT_LOOP bool row_by_lanes(DistSq* row, const std::int32_t columns) {
     // Columns beyond the row read as far (the wall ring ends every row).
     std::int16_t* const square = lane_square_ + kLanePad;
     for (std::int32_t x = -kLanePad; x < 0; ++x) square[x] = kLaneFar;

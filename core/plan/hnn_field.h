@@ -26,6 +26,7 @@
 #include "core/plan/grid.h"
 #include "core/plan/hnn_coefficients.h"
 #include "core/plan/hnn_params.h"
+#include "core/plan/host_clones.h"
 #include "core/plan/lanes.h"
 
 namespace safepath {
@@ -74,7 +75,8 @@ class HnnField {
   // sweep (infinity when a cell rose from 0) so callers can test
   // convergence; without, returns 0 and skips that work.
   template <bool TrackRise, typename DistSq>
-  float sweep(const Index* order, std::size_t count, const std::uint8_t* flags, const DistSq* dist_sq) {
+  SAFEPATH_HOT_LOOP float sweep(const Index* order, std::size_t count, const std::uint8_t* flags,
+                                const DistSq* dist_sq) {
     if (count == 0) return 0.0f;
     float max_rise = update_target(order[0], flags, dist_sq);
     constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);

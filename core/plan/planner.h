@@ -39,6 +39,7 @@
 #include "core/plan/hnn_field_fixed.h"
 #include "core/plan/hnn_field_paged.h"
 #include "core/plan/hnn_params.h"
+#include "core/plan/host_clones.h"
 #include "core/plan/path.h"
 #include "core/plan/status.h"
 
@@ -471,7 +472,7 @@ class Planner {
   // C-space growth on the padded rectangle [x0, x1] x [y0, y1] whose
   // distances changed, then diagonal legality on it grown by one cell (a
   // cell's diagonals depend on its neighbours' blocked state).
-  void grow_and_legalise(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) {
+  SAFEPATH_HOT_LOOP void grow_and_legalise(std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1) {
     // d < r  <=>  d^2 < ceil(r^2) for integer d^2.
     const double radius = params_.robot_radius_cells;
     const std::uint64_t grown_below = static_cast<std::uint64_t>(std::ceil(radius * radius));
