@@ -84,6 +84,15 @@ class HnnField {
     const lanes::I4 no_fraction = {0, 0, 0, 0};
     for (std::size_t q = 1; q < count; ++q) {
       const std::size_t i = order[q];
+      if (kPrefetch && q + kPrefetchAhead < count) {
+        const std::size_t ahead = order[q + kPrefetchAhead];
+        __builtin_prefetch(mantissa_ + ahead - kStride - 1);
+        __builtin_prefetch(exponent_ + ahead - kStride - 1);
+        __builtin_prefetch(mantissa_ + ahead - 1);
+        __builtin_prefetch(exponent_ + ahead - 1);
+        __builtin_prefetch(mantissa_ + ahead + kStride - 1);
+        __builtin_prefetch(exponent_ + ahead + kStride - 1);
+      }
       // Three rows of four lanes: (x-1, x, x+1, x+2) above, level, below.
       // Per-lane exponent offsets and weight fraction bits carry w0; the
       // corner-cutting rule and unused lanes push the exponent to "zero".
@@ -127,6 +136,13 @@ class HnnField {
   }
 
  private:
+  // On grids whose field outgrows a host's caches (4 MB and more: a
+  // 1024 x 1024 planner) the sweep waits on memory, because the BFS order
+  // walks a wavefront across every row; the rows a cell kPrefetchAhead
+  // places later reads are requested early. (On 512 x 512 it made no
+  // difference beyond this machine's noise, so smaller grids skip it.)
+  static constexpr bool kPrefetch = Shape::kPaddedCells >= (std::size_t{1} << 19);
+  static constexpr std::size_t kPrefetchAhead = 32;
   struct RowLanes {
     lanes::I4 above_offset;  // w0 exponent, or "zero" for illegal and unused lanes
     lanes::I4 below_offset;
