@@ -18,6 +18,12 @@ bool Arguments::value_of(const std::string& option, std::string& out) {
     fail(option + " needs a value");
     return false;
   }
+  // "--svg --csv" means the value was left out, not a file named "--csv"
+  // (a file of that name can still be given as ./--csv).
+  if (peek().size() > 2 && peek().compare(0, 2, "--") == 0) {
+    fail(option + " needs a value before '" + peek() + "'");
+    return false;
+  }
   out = next();
   return true;
 }
