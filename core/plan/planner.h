@@ -77,7 +77,8 @@ struct SweepReport {
 
 // How the planner stores its per-cell state.
 //   fast:    float-mantissa potential swept four lanes at a time (SIMD on
-//            hosts), exact squared distances: 15 bytes per cell.
+//            hosts), squared distances in 16 bits (exact to 255.99 cells,
+//            saturated beyond): 15 bytes per cell.
 //   compact: fixed-point potential (hnn_field_fixed.h, integer arithmetic
 //            only, for MCUs without an FPU) and squared distances in a
 //            byte, saturated at the largest square the C-space and the
@@ -92,10 +93,14 @@ enum class PlannerMemory : unsigned char { fast, compact, compact_fpu };
 
 // UnknownCost: whether a compact layout has the unknown-space weights
 // (HnnParams::ku; the fast layout always has them).
+// The fast layout keeps squared distances in 16 bits: exact on grids up to
+// about 360 x 360, and on larger ones saturated at 65535 (clearances up to
+// 255.99 cells, far beyond what the C-space and the weights read), which
+// saves 2 bytes per cell against 32 bits.
 template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells, bool UnknownCost>
 struct PlannerStorage {
   using Field = HnnField<W, H, MaxSafeDistanceCells>;
-  using DistSq = typename DistanceTransformTraits<W, H>::DistSq;
+  using DistSq = std::uint16_t;
 };
 template <int W, int H, int MaxSafeDistanceCells>
 struct CompactDistances {
@@ -134,6 +139,9 @@ class Planner {
   static constexpr int kWidth = W;
   static constexpr int kHeight = H;
   static constexpr int kMaxSafeDistanceCells = MaxSafeDistanceCells;
+  // The compact layouts' byte distances: saturated just beyond what the
+  // parameters read, so map edits are redone only in a window around them.
+  static constexpr bool kByteDistances = sizeof(DistSq) == 1;
 
   Planner() {
     resize(W, H);
@@ -156,7 +164,7 @@ class Planner {
     field_.set_params(params_);
     field_stale_ = true;
     if (radius_changed) mark_whole_map_dirty();
-    if constexpr (DistanceTransform<W, H, DistSq>::kSaturated) {
+    if constexpr (kByteDistances) {
       // Saturate just beyond what the parameters read (C-space below r^2,
       // safety below Dsafe^2, the keep-out zone): a map edit then reaches
       // only that far.
@@ -345,7 +353,7 @@ class Planner {
     const std::int32_t rows = active_rows();
     bool whole = whole_map_dirty_ || dirty_x0_ > dirty_x1_;
     std::int32_t x0 = 0, y0 = 0, x1 = columns - 1, y1 = rows - 1;
-    if constexpr (DistanceTransform<W, H, DistSq>::kSaturated) {
+    if constexpr (kByteDistances) {
       const std::int32_t reach = edt_.reach();
       if (!whole) {
         x0 = dirty_x0_ - reach < 0 ? 0 : dirty_x0_ - reach;

@@ -121,6 +121,20 @@ TEST_CASE("EDT is exact where the nearest obstacle is more than 32 cells away (r
   }
 }
 
+TEST_CASE("The fast layout's 16-bit distances are exact to 255 cells and saturate beyond", "[core][edt]") {
+  // 600 x 600 cells: the centre lies 300 cells from the edge, whose square
+  // does not fit 16 bits.
+  auto planner = std::make_unique<Planner<600, 600>>();
+  planner->commit_map_edits();
+  CHECK(planner->clearance(Cell{299, 299}) == Approx(std::sqrt(65535.0)));
+  CHECK(planner->clearance(Cell{254, 299}) == Approx(255.0));  // 255^2 = 65025, exact
+  CHECK(planner->clearance(Cell{100, 299}) == Approx(101.0));
+  planner->set_obstacle(Cell{299, 299}, true);
+  planner->commit_map_edits();
+  CHECK(planner->clearance(Cell{299, 419}) == Approx(120.0));
+  CHECK(planner->clearance(Cell{299, 299}) == 0.0);
+}
+
 TEST_CASE("Compact planners' windowed map updates equal a full recompute after every edit", "[core][edt]") {
   constexpr int kW = 120, kH = 90;
   using Compact = Planner<kW, kH, kW * kH, 15, PlannerMemory::compact>;
