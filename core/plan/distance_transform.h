@@ -177,12 +177,16 @@ class DistanceTransform {
   // lower any cell once d^2 reaches the row's largest best. Exact when it
   // stops within kLaneReach steps (returns true); otherwise the row is left
   // to the other passes (returns false). Squares above kLaneFar are held as
-  // kLaneFar, which a finished row never reads: its largest best is below
-  // kLaneReach^2, so every cell's best came from an unclamped candidate.
-  static constexpr std::int32_t kLaneReach = 32;
-  static constexpr std::int16_t kLaneFar = 16383;  // + kLaneReach^2 fits int16
+  // kLaneFar, which a finished row never reads: its largest best is at most
+  // (kLaneReach + 1)^2, so every cell's best came from an unclamped
+  // candidate. 100 steps: on Milan_1_1024 (wide streets) the EDT took 3.8 ms
+  // with them against 5.5 with 32 (AVX2; 5.2 against 6.3 ms with SSE2), the
+  // 512 x 512 maps the same within a few per cent.
+  static constexpr std::int32_t kLaneReach = 100;
+  static constexpr std::int16_t kLaneFar = 16383;
   static constexpr std::int32_t kLanePad = kLaneReach + 1;
-  static_assert(kLaneReach * kLaneReach < kLaneFar, "a finished row's bests must lie below the clamp");
+  static_assert((kLaneReach + 1) * (kLaneReach + 1) < kLaneFar, "a finished row's bests must lie below the clamp");
+  static_assert(kLaneFar + kLaneReach * kLaneReach <= 32767, "a candidate must fit int16");
   SAFEPATH_HOT_LOOP bool row_by_lanes(DistSq* row, const std::int32_t columns) {
     // Columns beyond the row read as far (the wall ring ends every row).
     std::int16_t* const square = lane_square_ + kLanePad;

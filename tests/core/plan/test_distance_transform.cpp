@@ -74,48 +74,76 @@ TEST_CASE("EDT is exact on open maps too (lower-envelope rows)", "[core][edt]") 
   }
 }
 
-TEST_CASE("EDT is exact where the nearest obstacle is more than 32 cells away (rows the host's lanes leave)",
+namespace {
+
+// Squared distance from every cell to the nearest obstacle cell or the
+// border ring, by brute force over the obstacles only (fast on sparse maps).
+std::vector<double> sparse_brute_force_edt(const posix::GridMap& map) {
+  std::vector<std::pair<int, int>> obstacles;
+  for (int y = -1; y <= map.height; ++y) {
+    for (int x = -1; x <= map.width; ++x) {
+      const bool ring = x < 0 || y < 0 || x >= map.width || y >= map.height;
+      if (ring || map.is_blocked(x, y)) obstacles.emplace_back(x, y);
+    }
+  }
+  std::vector<double> out(static_cast<std::size_t>(map.width) * map.height);
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      double best = 1e18;
+      for (const auto& o : obstacles) {
+        const double dx = o.first - x, dy = o.second - y;
+        best = std::min(best, dx * dx + dy * dy);
+      }
+      out[static_cast<std::size_t>(y) * map.width + x] = best;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("EDT is exact where the nearest obstacle is more than 100 cells away (rows the host's lanes leave)",
           "[core][edt]") {
   // The fast layout finishes a row in 16-bit lanes only when no cell is
-  // further than 32 cells from its nearest obstacle, and tries only rows
-  // with at most 32 columns further than that. These maps hold cells up to
-  // 45 cells away, in rows of both kinds: they must fall back and be exact.
-  auto planner = std::make_unique<Planner<100, 90>>();
+  // further than 100 cells from its nearest obstacle, and tries only rows
+  // with at most 100 columns further than that. These maps hold cells up to
+  // 111 cells away, in rows of both kinds: they must fall back and be exact.
+  constexpr int kW = 260, kH = 221;
+  auto planner = std::make_unique<Planner<kW, kH>>();
   std::mt19937 rng(7);
   for (std::uint32_t seed = 0; seed <= 4; ++seed) {
-    // Open, then with 6 * seed obstacles within 8 cells of the map's edge.
-    posix::GridMap map{100, 90, std::vector<std::uint8_t>(100 * 90, 0)};
+    posix::GridMap map{kW, kH, std::vector<std::uint8_t>(kW * kH, 0)};
+    const auto block = [&map](int x, int y) { map.blocked[static_cast<std::size_t>(y) * kW + x] = 1; };
     if (seed == 4) {
-      // Row 40 of 81: columns 34-65 open (41 cells from the edge), column
-      // 17 blocked there, every other column blocked 32 rows above and
-      // below. Only 32 columns are far, yet cell (50, 40)'s nearest
-      // obstacle (column 17, 33 cells) lies beyond the lanes' 32 steps.
-      map = posix::GridMap{100, 81, std::vector<std::uint8_t>(100 * 81, 0)};
-      const auto block = [&map](int x, int y) { map.blocked[static_cast<std::size_t>(y) * 100 + x] = 1; };
-      for (int x = 0; x < 100; ++x) {
-        if (x >= 34 && x < 66) continue;
-        block(x, 8);
-        block(x, 72);
+      // Row 110: columns 100-199 open (111 cells from the edge), column 49
+      // blocked there, every other column blocked 100 rows above and below.
+      // Only 100 columns are far, yet cell (150, 110)'s nearest obstacle
+      // (column 49, 101 cells) lies beyond the lanes' 100 steps.
+      for (int x = 0; x < kW; ++x) {
+        if (x >= 100 && x < 200) continue;
+        block(x, 10);
+        block(x, 210);
       }
-      block(17, 40);
+      block(49, 110);
     }
+    // Seeds 1-3: 6 * seed obstacles within 8 cells of the map's edge.
     for (std::uint32_t k = 0; seed < 4 && k < 6 * seed; ++k) {
-      const int along = static_cast<int>(rng() % 90);
-      const int depth = static_cast<int>(rng() % 8);
       const bool vertical_edge = rng() % 2 == 0;
-      const int x = vertical_edge ? (rng() % 2 ? depth : 99 - depth) : along;
-      const int y = vertical_edge ? along : (rng() % 2 ? depth : 89 - depth);
-      map.blocked[static_cast<std::size_t>(y) * 100 + x] = 1;
+      const int along = static_cast<int>(rng() % (vertical_edge ? kH : kW));
+      const int depth = static_cast<int>(rng() % 8);
+      const bool far_side = rng() % 2 == 0;
+      if (vertical_edge) block(far_side ? kW - 1 - depth : depth, along);
+      if (!vertical_edge) block(along, far_side ? kH - 1 - depth : depth);
     }
     posix::load_obstacles(*planner, map);
     planner->commit_map_edits();
-    const auto expected = test::brute_force_edt(map);
-    REQUIRE(*std::max_element(expected.begin(), expected.end()) > 32.0 * 32.0);
-    for (int y = 0; y < map.height; ++y) {
-      for (int x = 0; x < 100; ++x) {
+    const auto expected = sparse_brute_force_edt(map);
+    REQUIRE(*std::max_element(expected.begin(), expected.end()) > 100.0 * 100.0);
+    for (int y = 0; y < kH; ++y) {
+      for (int x = 0; x < kW; ++x) {
         INFO("seed " << seed << " cell " << x << "," << y);
         REQUIRE(planner->clearance(Cell{x, y}) * planner->clearance(Cell{x, y}) ==
-                Approx(expected[static_cast<std::size_t>(y) * 100 + x]).margin(1e-9));
+                Approx(expected[static_cast<std::size_t>(y) * kW + x]).margin(1e-9));
       }
     }
   }
