@@ -194,7 +194,8 @@ void print_bench_help(std::FILE* out) {
                "over every reachable cell and stopped at the start; A* on the same buckets; a\n"
                "textbook A* (binary heap). The baselines search the same 8-connected grid\n"
                "with a 1 + ks/d costmap built beforehand (as navfn is given a costmap).\n"
-               "Times are min / median / max over the rounds; ratios are of medians.\n"
+               "Times are min / median / max over the rounds; ratios are of medians, and\n"
+               "one of the minima (on a shared machine the best rounds are the code's cost).\n"
                "\n"
                "%s"
                "  --repeat N         rounds per case (default 21)\n"
@@ -270,8 +271,9 @@ int run_in_processes(int argc, char** argv, unsigned long processes, bool json) 
     command += " " + quote(a);
   }
   command += " --json";
-  const char* figures[] = {"replan_ms", "navfn_full_ms", "ratio_vs_navfn_full", "sweep_ns_per_cell",
-                           "astar_buckets_ms"};
+  const char* figures[] = {"replan_ms",           "navfn_full_ms",
+                           "ratio_vs_navfn_full", "ratio_of_minima_vs_navfn_full",
+                           "sweep_ns_per_cell",   "astar_buckets_ms"};
   std::vector<std::string> names;
   std::vector<std::vector<std::vector<double>>> values;  // case, figure, process
   for (unsigned long p = 0; p < processes; ++p) {
@@ -417,6 +419,11 @@ int run_bench_command(int argc, char** argv) {
     const double navfn = r.navfn_full_ms.median;
     const double ratio = navfn > 0 ? r.replan_ms.median / navfn : 0.0;
     const double ratio_astar = r.astar_ms.median > 0 ? r.replan_ms.median / r.astar_ms.median : 0.0;
+    // The best rounds: on a shared machine another load slows some rounds
+    // (the HNN's SIMD-bound sweep more than the queue-bound baselines), so
+    // the minima are the code's own cost; the medians are what the targets
+    // name.
+    const double ratio_of_minima = r.navfn_full_ms.min > 0 ? r.replan_ms.min / r.navfn_full_ms.min : 0.0;
     if (json) {
       JsonWriter w;
       w.begin_object();
@@ -425,6 +432,7 @@ int run_bench_command(int argc, char** argv) {
       w.key("replan_ms").value(r.replan_ms.median, 4);
       w.key("navfn_full_ms").value(navfn, 4);
       w.key("ratio_vs_navfn_full").value(ratio, 4);
+      w.key("ratio_of_minima_vs_navfn_full").value(ratio_of_minima, 4);
       w.key("sweep_ns_per_cell").value(r.sweep_ns_per_cell.median, 3);
       w.key("astar_buckets_ms").value(r.astar_buckets_ms.median, 4);
       w.key("astar_ms").value(r.astar_ms.median, 4);
@@ -468,6 +476,7 @@ int run_bench_command(int argc, char** argv) {
       print_row("navfn Dijkstra, to the start", r.navfn_to_start_ms, navfn);
       print_row("A*, bucket queue", r.astar_buckets_ms, navfn);
       print_row("A*, binary heap (textbook)", r.astar_ms, navfn);
+      std::printf("  HNN replan / navfn full: %.2f of medians, %.2f of the best rounds\n", ratio, ratio_of_minima);
       std::printf(
           "  HNN phases (median ms): EDT %.3f, CDT %.3f, sweeps %.3f, path %.3f; one sweep %.2f ns per "
           "reachable cell (%.2f to %.2f)\n",
