@@ -298,7 +298,7 @@ int run_in_processes(int argc, char** argv, unsigned long processes, bool json) 
     }
     if (::pclose(pipe) != 0) std::fprintf(stderr, "safepath bench: process %lu ended with an error\n", p + 1);
   }
-  if (!json) std::printf("%-24s %-20s %10s %10s %10s %8s\n", "case", "median of", "min", "median", "max", "max/min");
+  if (!json) std::printf("%-24s %-30s %10s %10s %10s %8s\n", "case", "median of", "min", "median", "max", "max/min");
   for (std::size_t c = 0; c < names.size(); ++c) {
     for (std::size_t f = 0; f < std::size(figures); ++f) {
       const Spread s = spread_of(values[c][f]);
@@ -313,7 +313,7 @@ int run_in_processes(int argc, char** argv, unsigned long processes, bool json) 
         w.end_object();
         std::printf("%s\n", w.str().c_str());
       } else {
-        std::printf("%-24s %-20s %10.3f %10.3f %10.3f %8.2f\n", f == 0 ? names[c].c_str() : "", figures[f], s.min,
+        std::printf("%-24s %-30s %10.3f %10.3f %10.3f %8.2f\n", f == 0 ? names[c].c_str() : "", figures[f], s.min,
                     s.median, s.max, ratio);
       }
     }
