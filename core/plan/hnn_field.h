@@ -92,6 +92,8 @@ class HnnField {
         __builtin_prefetch(exponent_ + ahead - 1);
         __builtin_prefetch(mantissa_ + ahead + kStride - 1);
         __builtin_prefetch(exponent_ + ahead + kStride - 1);
+        __builtin_prefetch(flags + ahead);
+        __builtin_prefetch(dist_sq + ahead);
       }
       // Three rows of four lanes: (x-1, x, x+1, x+2) above, level, below.
       // Per-lane exponent offsets and weight fraction bits carry w0; the
@@ -139,8 +141,9 @@ class HnnField {
   // On grids whose field outgrows a host's caches (4 MB and more: a
   // 1024 x 1024 planner) the sweep waits on memory, because the BFS order
   // walks a wavefront across every row; the rows a cell kPrefetchAhead
-  // places later reads are requested early. (On 512 x 512 it made no
-  // difference beyond this machine's noise, so smaller grids skip it.)
+  // places later reads, and its flags and distance, are requested early.
+  // (On 512 x 512 it made no difference beyond this machine's noise, so
+  // smaller grids skip it.)
   static constexpr bool kPrefetch = Shape::kPaddedCells >= (std::size_t{1} << 19);
   static constexpr std::size_t kPrefetchAhead = 32;
   struct RowLanes {
