@@ -138,13 +138,13 @@ class HnnField {
   }
 
  private:
-  // On grids whose field outgrows a host's caches (4 MB and more: a
-  // 1024 x 1024 planner) the sweep waits on memory, because the BFS order
-  // walks a wavefront across every row; the rows a cell kPrefetchAhead
-  // places later reads, and its flags and distance, are requested early.
-  // (On 512 x 512 it made no difference beyond this machine's noise, so
-  // smaller grids skip it.)
-  static constexpr bool kPrefetch = Shape::kPaddedCells >= (std::size_t{1} << 19);
+  // On grids whose field outgrows a host's L2 cache (1 MB and more: from
+  // about 362 x 362) the sweep waits on memory, because the BFS order walks
+  // a wavefront across every row; the rows a cell kPrefetchAhead places
+  // later reads, and its flags and distance, are requested early. Measured
+  // on 512 x 512 and 1024 x 1024 maps (README, "The planner"); smaller
+  // grids stay in the caches and skip it.
+  static constexpr bool kPrefetch = Shape::kPaddedCells >= (std::size_t{1} << 17);
   static constexpr std::size_t kPrefetchAhead = 32;
   struct RowLanes {
     lanes::I4 above_offset;  // w0 exponent, or "zero" for illegal and unused lanes
