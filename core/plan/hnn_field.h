@@ -82,9 +82,10 @@ class HnnField {
     constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
     const lanes::I4 middle_offset = {0, ExtFloat::kZeroExponent, 0, ExtFloat::kZeroExponent};
     const lanes::I4 no_fraction = {0, 0, 0, 0};
+    const bool prefetch = kPrefetch && count >= kPrefetchFromCells;
     for (std::size_t q = 1; q < count; ++q) {
       const std::size_t i = order[q];
-      if (kPrefetch && q + kPrefetchAhead < count) {
+      if (prefetch && q + kPrefetchAhead < count) {
         const std::size_t ahead = order[q + kPrefetchAhead];
         __builtin_prefetch(mantissa_ + ahead - kStride - 1);
         __builtin_prefetch(exponent_ + ahead - kStride - 1);
@@ -138,13 +139,15 @@ class HnnField {
   }
 
  private:
-  // On grids whose field outgrows a host's L2 cache (1 MB and more: from
-  // about 362 x 362) the sweep waits on memory, because the BFS order walks
-  // a wavefront across every row; the rows a cell kPrefetchAhead places
-  // later reads, and its flags and distance, are requested early. Measured
-  // on 512 x 512 and 1024 x 1024 maps (README, "The planner"); smaller
-  // grids stay in the caches and skip it.
-  static constexpr bool kPrefetch = Shape::kPaddedCells >= (std::size_t{1} << 17);
+  // When the swept cells outgrow a host's L2 cache (64k cells and more,
+  // about 1 MB of field, flags, distances and order) the sweep waits on
+  // memory, because the BFS order walks a wavefront across every row; the
+  // rows a cell kPrefetchAhead places later reads, and its flags and
+  // distance, are requested early. Measured on 512 x 512 and 1024 x 1024
+  // maps (README, "The planner"); smaller sweeps stay in the caches and
+  // skip it (as does every grid too small to hold that many cells).
+  static constexpr std::size_t kPrefetchFromCells = std::size_t{1} << 16;
+  static constexpr bool kPrefetch = Shape::kPaddedCells >= kPrefetchFromCells;
   static constexpr std::size_t kPrefetchAhead = 32;
   struct RowLanes {
     lanes::I4 above_offset;  // w0 exponent, or "zero" for illegal and unused lanes
