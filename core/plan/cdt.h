@@ -97,6 +97,12 @@ class ConstrainedDistance {
       const Index here_index = order_[head];
       std::uint8_t* const here = flags + here_index;
       Index* tail = order_ + count;
+      const auto visit_neighbours = [](const auto& visit) {
+        visit(1);
+        visit(-1);
+        visit(static_cast<std::ptrdiff_t>(kStride));
+        visit(-static_cast<std::ptrdiff_t>(kStride));
+      };
       if constexpr (ForHost) {
         // Always store the index and the flag byte; advance the tail only
         // for an open cell (the slot past the last cell is kSlack).
@@ -107,10 +113,7 @@ class ConstrainedDistance {
           *tail = static_cast<Index>(static_cast<std::ptrdiff_t>(here_index) + offset);
           tail += open;
         };
-        visit(1);
-        visit(-1);
-        visit(static_cast<std::ptrdiff_t>(kStride));
-        visit(-static_cast<std::ptrdiff_t>(kStride));
+        visit_neighbours(visit);
       } else {
         const auto visit = [flags, here, &tail](std::ptrdiff_t offset) {
           std::uint8_t& f = here[offset];
@@ -118,10 +121,7 @@ class ConstrainedDistance {
           f = static_cast<std::uint8_t>(f | cell_flag::kReached);
           *tail++ = static_cast<Index>(&f - flags);
         };
-        visit(1);
-        visit(-1);
-        visit(static_cast<std::ptrdiff_t>(kStride));
-        visit(-static_cast<std::ptrdiff_t>(kStride));
+        visit_neighbours(visit);
       }
       count = static_cast<std::size_t>(tail - order_);
     }

@@ -28,7 +28,7 @@ struct DistanceTransformTraits {
 // distances their parameters read).
 //
 // ForHost: finish rows whose nearest columns lie close by in 16-bit lanes
-// (row_by_lanes), which a host's SIMD unit runs 8 cells at a time; a
+// (row_by_lanes), which a host's SIMD unit runs 8 or 16 cells at a time; a
 // microcontroller would only pay the extra passes and the flash.
 template <int W, int H, typename DistSqT = typename DistanceTransformTraits<W, H>::DistSq, bool ForHost = false>
 class DistanceTransform {

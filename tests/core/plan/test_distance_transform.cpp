@@ -3,6 +3,7 @@
 #include <memory>
 #include <random>
 #include <utility>
+#include <vector>
 
 #include "core/plan/planner.h"
 #include "port_posix/cli/planner_capacity.h"
@@ -11,6 +12,23 @@
 #include "tests/support/oracle.h"
 
 using namespace safepath;
+
+namespace {
+
+// Every cell's squared clearance equals the oracle's (row-major, map-sized).
+template <typename P>
+void require_clearances(const P& planner, const posix::GridMap& map, const std::vector<double>& expected,
+                        std::uint32_t seed) {
+  for (int y = 0; y < map.height; ++y) {
+    for (int x = 0; x < map.width; ++x) {
+      INFO("seed " << seed << " cell " << x << "," << y);
+      REQUIRE(planner.clearance(Cell{x, y}) * planner.clearance(Cell{x, y}) ==
+              Approx(expected[static_cast<std::size_t>(y) * map.width + x]).margin(1e-9));
+    }
+  }
+}
+
+}  // namespace
 
 TEST_CASE("EDT equals brute force on random maps, border counting as obstacle", "[core][edt]") {
   auto planner = std::make_unique<Planner<40, 30>>();
@@ -21,14 +39,7 @@ TEST_CASE("EDT equals brute force on random maps, border counting as obstacle", 
     const auto map = posix::random_blocks_map(w, h, density, seed);
     posix::load_obstacles(*planner, map);
     planner->commit_map_edits();
-    const auto expected = test::brute_force_edt(map);
-    for (int y = 0; y < h; ++y) {
-      for (int x = 0; x < w; ++x) {
-        INFO("seed " << seed << " cell " << x << "," << y);
-        REQUIRE(planner->clearance(Cell{x, y}) * planner->clearance(Cell{x, y}) ==
-                Approx(expected[static_cast<std::size_t>(y) * w + x]).margin(1e-9));
-      }
-    }
+    require_clearances(*planner, map, test::brute_force_edt(map), seed);
   }
 }
 
@@ -63,14 +74,7 @@ TEST_CASE("EDT is exact on open maps too (lower-envelope rows)", "[core][edt]") 
     const auto map = posix::random_blocks_map(120, 90, 0.002 * seed, seed);
     posix::load_obstacles(*planner, map);
     planner->commit_map_edits();
-    const auto expected = test::brute_force_edt(map);
-    for (int y = 0; y < 90; ++y) {
-      for (int x = 0; x < 120; ++x) {
-        INFO("seed " << seed << " cell " << x << "," << y);
-        REQUIRE(planner->clearance(Cell{x, y}) * planner->clearance(Cell{x, y}) ==
-                Approx(expected[static_cast<std::size_t>(y) * 120 + x]).margin(1e-9));
-      }
-    }
+    require_clearances(*planner, map, test::brute_force_edt(map), seed);
   }
 }
 
@@ -139,13 +143,7 @@ TEST_CASE("EDT is exact where the nearest obstacle is more than 100 cells away (
     planner->commit_map_edits();
     const auto expected = sparse_brute_force_edt(map);
     REQUIRE(*std::max_element(expected.begin(), expected.end()) > 100.0 * 100.0);
-    for (int y = 0; y < kH; ++y) {
-      for (int x = 0; x < kW; ++x) {
-        INFO("seed " << seed << " cell " << x << "," << y);
-        REQUIRE(planner->clearance(Cell{x, y}) * planner->clearance(Cell{x, y}) ==
-                Approx(expected[static_cast<std::size_t>(y) * kW + x]).margin(1e-9));
-      }
-    }
+    require_clearances(*planner, map, expected, seed);
   }
 }
 
