@@ -13,6 +13,7 @@
 #include "core/math/elementary.h"
 #include "core/nav/follower.h"
 #include "core/nav/grid_pose.h"
+#include "core/nav/look_ahead.h"
 #include "core/nav/occupancy_grid.h"
 #include "core/nav/proximity_guard.h"
 #include "core/nav/robot_data.h"
@@ -185,7 +186,6 @@ class Navigator {
   // Echoes the proximity guard remembers: 16 discs fire about 50 readings
   // a second, most of them beyond its reach or without an echo.
   static constexpr std::size_t kGuardEchoes = 64;
-  static constexpr int kMaxChordSteps = 64;  // half-cell steps of the look-ahead chord
 
   ParamCheck configure(const NavigatorConfig& config) {
     config_ = config;
@@ -447,12 +447,10 @@ class Navigator {
       return;
     }
     const auto& path = planner_.path();
-    std::size_t ahead = static_cast<std::size_t>(config_.lookahead_cells);
-    if (ahead > path.size() - 1) ahead = path.size() - 1;
-    // Aim at the farthest look-ahead cell the straight line to which stays
-    // in free C-space: round a corner the chord to a far cell cuts it, and
-    // the disc with it, by up to a cell or more.
-    while (ahead > 1 && !chord_free(planner_.path_cell(ahead))) --ahead;
+    // Aim at the farthest look-ahead cell whose chord keeps to free C-space
+    // and to the path's margin (core/nav/look_ahead.h).
+    const std::size_t lookahead = config_.lookahead_cells > 0.0 ? static_cast<std::size_t>(config_.lookahead_cells) : 0;
+    const std::size_t ahead = look_ahead_index(planner_, pose_, config_.resolution_m, lookahead);
     const Cell target = planner_.path_cell(ahead);
     const double res = config_.resolution_m;
     const double sonar_free_mm = free_ahead_mm();
@@ -511,30 +509,6 @@ class Navigator {
         if (!himm_.occupied(x, y)) planner_.set_proven(Cell{x, y});
       }
     }
-  }
-
-  // True when the segment from the robot's centre to the centre of `to`
-  // crosses no blocked (C-space) cell other than the robot's own (which may
-  // be inside C-space near a wall). Half-cell steps; bounded by the
-  // look-ahead.
-  bool chord_free(Cell to) const {
-    // Float: the M4F's FPU is single precision, and cells are small numbers.
-    const float res = static_cast<float>(config_.resolution_m);
-    const float x0 = static_cast<float>(pose_.x_m) / res, y0 = static_cast<float>(pose_.y_m) / res;
-    const float dx = static_cast<float>(to.x) + 0.5f - x0, dy = static_cast<float>(to.y) + 0.5f - y0;
-    const float span = std::fabs(dx) > std::fabs(dy) ? std::fabs(dx) : std::fabs(dy);  // Chebyshev length
-    const Cell here = cell_of(pose_.x_m, pose_.y_m, config_.resolution_m);
-    int steps = static_cast<int>(span * 2.0f) + 1;
-    if (steps > kMaxChordSteps) steps = kMaxChordSteps;
-    const float step_x = dx / static_cast<float>(steps), step_y = dy / static_cast<float>(steps);
-    for (int k = 1; k <= steps; ++k) {
-      const float px = x0 + step_x * static_cast<float>(k), py = y0 + step_y * static_cast<float>(k);
-      const Cell c{static_cast<std::int32_t>(px < 0.0f ? -1 : static_cast<int>(px)),
-                   static_cast<std::int32_t>(py < 0.0f ? -1 : static_cast<int>(py))};
-      if (c.x == here.x && c.y == here.y) continue;
-      if (planner_.blocked(c)) return false;
-    }
-    return true;
   }
 
   // The robot's own cell can fall inside grown C-space (near a wall): plan

@@ -161,6 +161,7 @@ class Planner {
     if (!params_valid_) return check;
     const bool radius_changed = params.robot_radius_cells != params_.robot_radius_cells;
     params_ = params;
+    keepout_below_sq_ = keepout_below_sq(params_);
     field_.set_params(params_);
     field_stale_ = true;
     if (radius_changed) mark_whole_map_dirty();
@@ -187,6 +188,11 @@ class Planner {
   // radius's square stays exact, and a saturated value still reads as
   // "clear of all three". Clearances are
   // reported up to its square root only.
+  static std::uint32_t keepout_below_sq(const HnnParams& params) {
+    if (!(params.keepout_radius_cells > 0.0)) return 0u;
+    const double sq = std::ceil(params.keepout_radius_cells * params.keepout_radius_cells);
+    return sq > 65535.0 ? 65535u : static_cast<std::uint32_t>(sq);
+  }
   static std::uint32_t needed_saturation(const HnnParams& params) {
     const double radius_sq = std::ceil(params.robot_radius_cells * params.robot_radius_cells);
     const double dsafe_sq = std::ceil(params.dsafe_cells * params.dsafe_cells);
@@ -311,6 +317,15 @@ class Planner {
     return x.is_zero() ? -HUGE_VAL : x.log2() * 0.6931471805599453;
   }
   double clearance(Cell c) const { return std::sqrt(static_cast<double>(dist_sq_[Shape::index(c)])); }
+  // The squared distance (cells^2) from this cell's centre to the nearest
+  // obstacle cell's centre, as C-space and the weights read it (compact
+  // layouts: exact below needed_saturation); 0 outside the map.
+  std::uint32_t clearance_sq(Cell c) const {
+    return contains(c) ? static_cast<std::uint32_t>(dist_sq_[Shape::index(c)]) : 0u;
+  }
+  // Squared distances below this lie in the keep-out zone
+  // (ceil(keepout_radius_cells^2)); 0 without one.
+  std::uint32_t keepout_below_sq() const { return keepout_below_sq_; }
   bool move_legal(Cell from, int direction) const { return legal(Shape::index(from), direction); }
 
   // Reached non-target cells with no neighbour whose weighted contribution
@@ -565,6 +580,7 @@ class Planner {
   std::uint8_t flags_[Shape::kPaddedCells] = {};
   std::uint8_t free_rows_[3][Shape::kStride] = {};  // scratch rows for update_map
   DistSq dist_sq_[Shape::kPaddedCells] = {};
+  std::uint32_t keepout_below_sq_ = 0;  // see keepout_below_sq()
   DistanceTransform<W, H, DistSq, Memory == PlannerMemory::fast> edt_;
   // Compact planners are for microcontrollers: no interleaved classes.
   ConstrainedDistance<W, H, Memory == PlannerMemory::fast> cdt_;

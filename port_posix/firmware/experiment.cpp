@@ -147,10 +147,11 @@ ExperimentReport run_with(const GridMap& world, Cell start, Cell goal, const Exp
       c.speed_mm_s = speed_mm_s;
       const double to_touched = std::atan2(c.touched.y - c.at.y, c.touched.x - c.at.x);
       c.bearing_deg = -wrap_angle(to_touched - heading_map) * 180.0 / kPiValue;
-      const int tx = std::min(static_cast<int>(c.touched.x / res), world.width - 1);
-      const int ty = std::min(static_cast<int>(c.touched.y / res), world.height - 1);
+      // The obstacle cell itself: flooring the touched point would name a
+      // neighbour of a wall end touched at its far corner.
+      const int tx = nearest.cell_x, ty = nearest.cell_y;
       const auto& himm = firmware->navigator().himm();
-      if (tx >= 0 && ty >= 0 && tx < W && ty < H) {
+      if (tx >= 0 && ty >= 0 && tx < W && ty < H && tx < world.width && ty < world.height) {
         c.learned = learned_class(himm, tx, ty);
         c.was_obstacle = ever_obstacle[static_cast<std::size_t>(ty) * world.width + tx] != 0;
       }

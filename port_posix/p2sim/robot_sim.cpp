@@ -358,7 +358,7 @@ NearestObstacle RobotSim::nearest_obstacle() const {
       const double qx = std::clamp(pose_.x_m, cx * res, (cx + 1) * res);
       const double qy = std::clamp(top - pose_.y_m, cy * res, (cy + 1) * res);
       const double d = std::hypot(qx - pose_.x_m, qy - (top - pose_.y_m));
-      if (d < best.distance_m) best = NearestObstacle{d, qx, top - qy};
+      if (d < best.distance_m) best = NearestObstacle{d, qx, top - qy, cx, cy};
     }
   }
   return best;

@@ -61,6 +61,10 @@ struct NearestObstacle {
   double distance_m = 0.0;  // 2.0 when nothing is within 2 m
   double x_m = 0.0;
   double y_m = 0.0;
+  // The obstacle cell it lies on (column, row from the top; outside the
+  // world for its border): a corner point is shared by four cells.
+  int cell_x = -1;
+  int cell_y = -1;
 };
 
 class RobotSim {
