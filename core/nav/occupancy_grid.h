@@ -19,11 +19,13 @@
 namespace safepath {
 
 struct HimmConfig {
-  // HIMM fixes no threshold. 8 needs three hits on a lone cell (3, 6, 9),
-  // or two next to an occupied neighbour, or one beside a cluster whose
-  // certainties sum to 10 or more, so single spurious echoes do not block
-  // the planner while a wall seen twice does.
-  std::uint8_t obstacle_threshold = 8;
+  // HIMM fixes no threshold. 4 needs two hits on a lone cell (3, 6), or
+  // one beside cells whose certainties sum to 2 or more (a wall end heard
+  // once beside its wall), so a single stray echo never blocks the
+  // planner. A wall end or door jamb answers a sonar only near a beam's
+  // axis, often once or twice before the robot passes it: with 8 (three
+  // hits on a lone cell) the map missed it (README, "The sonar map (HIMM)").
+  std::uint8_t obstacle_threshold = 4;
   std::uint8_t increment = 3;
   std::uint8_t decrement = 1;
   std::uint8_t max_certainty = 15;

@@ -32,7 +32,6 @@ void print_demo_help(std::FILE* out) {
                "  --goal X,Y         goal cell G (default 88,78)\n"
                "  --realtime         run at the true 0.1 s period (default: lockstep, as fast as "
                "possible)\n" SAFEPATH_ROBOT_OPTIONS_HELP SAFEPATH_FIRMWARE_CONFIG_HELP
-               "  --himm-threshold T HIMM certainty from which a cell is an obstacle (default 8)\n"
                "  --svg FILE         picture of world, learned map and trajectories (default safepath-demo.svg)\n"
                "  --csv FILE         per-tick telemetry (default safepath-demo.csv)\n"
                "  --json             print the summary as one JSON object\n"
@@ -84,11 +83,6 @@ int run_demo_command(int argc, char** argv) {
       // applied before the loop
     } else if (parse_robot_option(option, args, options.navigator)) {
       // consumed
-    } else if (option == "--himm-threshold") {
-      unsigned long t = 0;
-      if (!args.value_of(option, value)) break;
-      if (!parse_unsigned(value, t) || t < 1 || t > 15) args.fail("--himm-threshold needs 1 to 15");
-      options.navigator.himm.obstacle_threshold = static_cast<std::uint8_t>(t);
     } else if (option == "--realtime") {
       options.realtime = true;
     } else if (option == "--svg") {

@@ -111,6 +111,15 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
     read_bounded(option, args, 500, "", navigator.guard.guard_margin_mm);
   } else if (option == "--trail-credit-m") {
     read_bounded(option, args, 10, " (m)", navigator.trail_credit_m);
+  } else if (option == "--himm-threshold") {
+    std::string value;
+    unsigned long threshold = 0;
+    if (!args.value_of(option, value)) return true;
+    if (!parse_unsigned(value, threshold) || threshold < 1 || threshold > 15) {
+      args.fail("--himm-threshold needs 1 to 15");
+      return true;
+    }
+    navigator.himm.obstacle_threshold = static_cast<std::uint8_t>(threshold);
   } else {
     return false;
   }

@@ -46,7 +46,7 @@ bool wants_firmware_config(int argc, char** argv, int first);
 
 // The robot's safety options, for the commands that drive it (demo, eval):
 // --margin-mm, --margin-to-surface, --margin-to-centre, --margin-strength,
-// --guard-mm, --trail-credit-m. True when `option` was one.
+// --guard-mm, --trail-credit-m, --himm-threshold. True when `option` was one.
 bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator);
 #define SAFEPATH_ROBOT_OPTIONS_HELP                                                             \
   "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"              \
@@ -59,6 +59,7 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
   "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"           \
   "                     (the proximity guard; default 50)\n"                                    \
   "  --trail-credit-m L the follower counts up to L metres of path ahead on the robot's\n"      \
-  "                     own trail as free (default 3; 0: the sonars alone)\n"
+  "                     own trail as free (default 3; 0: the sonars alone)\n"                   \
+  "  --himm-threshold T HIMM certainty from which a cell is an obstacle (1 to 15, default 4)\n"
 
 }  // namespace safepath::posix

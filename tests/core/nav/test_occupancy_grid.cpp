@@ -38,6 +38,27 @@ TEST_CASE("HIMM: +3 at the range cell on the axis, -1 along the axis before it",
   CHECK(g.certainty(15, 5) == 3);
 }
 
+// The default threshold: a single stray echo never makes an obstacle, a
+// second echo in the same cell does, and so does one echo beside a cell
+// already heard (a wall end heard once beside its wall).
+TEST_CASE("HIMM: one echo on a lone cell is no obstacle, two are, and so is one beside a heard cell", "[core][himm]") {
+  const safepath::HimmConfig config;
+  REQUIRE(config.obstacle_threshold == 4);
+  HimmGrid<30, 10> g;
+  g.update(0.5, 5.5, 0.0, 9.5, 15.0, ignore);  // the hit lies in cell (10, 5)
+  CHECK(g.certainty(10, 5) == 3);
+  CHECK_FALSE(g.occupied(10, 5));
+  g.update(0.5, 5.5, 0.0, 9.5, 15.0, ignore);
+  CHECK(g.occupied(10, 5));
+  // One echo in the next row, beside (10, 5): 3 + 6 / 2 = 6.
+  g.update(0.5, 6.5, 0.0, 9.5, 15.0, ignore);
+  CHECK(g.occupied(10, 6));
+  // A lone echo far from both stays below the threshold.
+  g.update(0.5, 2.5, 0.0, 19.5, 25.0, ignore);
+  CHECK(g.certainty(20, 2) == 3);
+  CHECK_FALSE(g.occupied(20, 2));
+}
+
 TEST_CASE("HIMM growth-rate operator adds half of each neighbour and clips at 15", "[core][himm]") {
   HimmGrid<20, 20> g;
   for (int k = 0; k < 3; ++k) g.update(0.5, 10.5, 0.0, 9.5, 15.0, ignore);  // cell (10,10) -> 3, 3+3, ...
