@@ -183,16 +183,18 @@ class Planner {
     return DistanceTransform<W, H, DistSq>::kSaturated ? std::sqrt(static_cast<double>(DistSq(~DistSq{0}))) : HUGE_VAL;
   }
 
-  // Compact planners store min(d^2, this): every squared distance below
-  // ceil(r^2) (C-space), ceil(Dsafe^2) (safety weights) and the keep-out
-  // radius's square stays exact, and a saturated value still reads as
-  // "clear of all three". Clearances are
-  // reported up to its square root only.
+  // ceil(keepout_radius_cells^2), below which a squared distance lies in
+  // the keep-out zone (the weights' rule, HnnCoefficients); 0 without one.
   static std::uint32_t keepout_below_sq(const HnnParams& params) {
     if (!(params.keepout_radius_cells > 0.0)) return 0u;
     const double sq = std::ceil(params.keepout_radius_cells * params.keepout_radius_cells);
     return sq > 65535.0 ? 65535u : static_cast<std::uint32_t>(sq);
   }
+  // Compact planners store min(d^2, this): every squared distance below
+  // ceil(r^2) (C-space), ceil(Dsafe^2) (safety weights) and the keep-out
+  // radius's square stays exact, and a saturated value still reads as
+  // "clear of all three". Clearances are
+  // reported up to its square root only.
   static std::uint32_t needed_saturation(const HnnParams& params) {
     const double radius_sq = std::ceil(params.robot_radius_cells * params.robot_radius_cells);
     const double dsafe_sq = std::ceil(params.dsafe_cells * params.dsafe_cells);
