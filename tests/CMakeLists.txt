@@ -103,6 +103,7 @@ safepath_cli_case(eval_bad_guard 2 stderr "--guard-mm needs 0 to 500" eval --gua
 safepath_cli_case(demo_bad_margin 2 stderr "--margin-mm needs 0 to 500" demo --margin-mm 501)
 safepath_cli_case(eval_bad_margin_strength 2 stderr "--margin-strength needs 0 to 100" eval --margin-strength 101)
 safepath_cli_case(demo_bad_trail_credit 2 stderr "--trail-credit-m needs 0 to 10 (m)" demo --trail-credit-m 11)
+safepath_cli_case(eval_bad_himm_threshold 2 stderr "--himm-threshold needs 1 to 15" eval --himm-threshold 0)
 safepath_cli_case(demo_missing_value 2 stderr "--svg needs a value before '--csv'" demo --svg --csv out.csv)
 safepath_cli_case(eval_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --json)
 # The campaign at a reduced size: the suite's first 4 pairs (office, furnished rooms,
