@@ -14,6 +14,7 @@ add_executable(safepath_tests
   core/plan/test_online.cpp
   core/plan/test_unknown_cost.cpp
   core/plan/test_keepout.cpp
+  core/plan/test_step_path.cpp
   port_posix/test_grid_map.cpp
   port_posix/test_exploration.cpp
   port_posix/test_baselines.cpp

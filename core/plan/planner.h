@@ -42,6 +42,7 @@
 #include "core/plan/host_clones.h"
 #include "core/plan/path.h"
 #include "core/plan/status.h"
+#include "core/plan/step_path.h"
 
 namespace safepath {
 
@@ -78,7 +79,8 @@ struct SweepReport {
 // How the planner stores its per-cell state.
 //   fast:    float-mantissa potential swept four lanes at a time (SIMD on
 //            hosts), squared distances in 16 bits (exact to 255.99 cells,
-//            saturated beyond): 15 bytes per cell.
+//            saturated beyond): 15 bytes per cell, and the path as steps
+//            (0.63 bytes per cell of its capacity).
 //   compact: fixed-point potential (hnn_field_fixed.h, integer arithmetic
 //            only, for MCUs without an FPU) and squared distances in a
 //            byte, saturated at the largest square the C-space and the
@@ -97,14 +99,21 @@ enum class PlannerMemory : unsigned char { fast, compact, compact_fpu };
 // about 360 x 360, and on larger ones saturated at 65535 (clearances up to
 // 255.99 cells, far beyond what the C-space and the weights read), which
 // saves 2 bytes per cell against 32 bits.
+// The fast layout stores its path as steps (step_path.h: 0.63 bytes per
+// cell of capacity against 4 for 32-bit indices); the compact ones, whose
+// paths are short, as indices.
 template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells, bool UnknownCost>
 struct PlannerStorage {
   using Field = HnnField<W, H, MaxSafeDistanceCells>;
   using DistSq = std::uint16_t;
+  template <std::size_t Capacity>
+  using PathFor = StepPath<GridShape<W, H>, Capacity>;
 };
 template <int W, int H, int MaxSafeDistanceCells>
 struct CompactDistances {
   using DistSq = std::uint8_t;
+  template <std::size_t Capacity>
+  using PathFor = PathBuffer<typename GridShape<W, H>::Index, Capacity>;
   static_assert(H + 2 <= 255, "compact planners keep column distances in a byte: H + 2 <= 255");
   static_assert(MaxSafeDistanceCells * MaxSafeDistanceCells < 255,
                 "compact planners saturate squared distances at 255: MaxSafeDistanceCells <= 15");
@@ -131,7 +140,7 @@ class Planner {
   using Index = typename Shape::Index;
   using Storage = PlannerStorage<W, H, Memory, MaxSafeDistanceCells, UnknownCost>;
   using DistSq = typename Storage::DistSq;
-  using Path = PathBuffer<Index, MaxPathCells>;
+  using Path = typename Storage::template PathFor<MaxPathCells>;
   static_assert(
       is_potential_field<typename Storage::Field, DistSq>::value,
       "a potential field provides set_params, clear, reset, map_changed, sweep<TrackRise, DistSq>, potential, "
