@@ -105,6 +105,9 @@ safepath_cli_case(demo_bad_margin 2 stderr "--margin-mm needs 0 to 500" demo --m
 safepath_cli_case(eval_bad_margin_strength 2 stderr "--margin-strength needs 0 to 100" eval --margin-strength 101)
 safepath_cli_case(demo_bad_trail_credit 2 stderr "--trail-credit-m needs 0 to 10 (m)" demo --trail-credit-m 11)
 safepath_cli_case(eval_bad_himm_threshold 2 stderr "--himm-threshold needs 1 to 15" eval --himm-threshold 0)
+safepath_cli_case(eval_bad_network 2 stderr "A must be strictly greater than 2*m*d" eval --A 8)
+safepath_cli_case(eval_refuses_robot_radius 2 stderr "unknown option '--robot-radius'" eval --robot-radius 3)
+safepath_cli_case(eval_ku_zero_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --ku 0 --json)
 safepath_cli_case(demo_missing_value 2 stderr "--svg needs a value before '--csv'" demo --svg --csv out.csv)
 safepath_cli_case(eval_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --json)
 # The campaign at a reduced size: the suite's first 4 pairs (office, furnished rooms,

@@ -4,10 +4,13 @@
 // clear of every wall and came back.
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "core/app/firmware_config.h"
+#include "core/nav/navigator.h"
+#include "core/plan/planner.h"
 #include "port_posix/campaign/campaign.h"
 #include "port_posix/cli/arguments.h"
 #include "port_posix/cli/commands.h"
@@ -42,10 +45,12 @@ void print_eval_help(std::FILE* out) {
       "  --save-worlds DIR  write each world of the suite to DIR/<world>.map (MovingAI),\n"
       "                     so one run can be replayed and drawn with\n"
       "                     'safepath demo --world DIR/<world>.map --start X,Y --goal X,Y --seed N'\n"
+      "%s"
       "  -h, --help         this text\n"
       "\n"
       "Progress goes to stderr, one line per run. Exit status: 0 every round trip\n"
-      "completed with no contact; 1 otherwise; 2 bad usage.\n");
+      "completed with no contact; 1 otherwise; 2 bad usage.\n",
+      network_options_help());
 }
 
 int usage_error(const std::string& message) { return command_usage_error("eval", message); }
@@ -73,6 +78,7 @@ int run_eval_command(int argc, char** argv) {
   bool json = false;
   std::uint32_t suite_seed = 1;
   std::string save_worlds_dir;
+  MapLoadOptions map_options;  // parse_hnn_option's; eval refuses --pgm-threshold
   if (wants_firmware_config(argc, argv, 2)) options.experiment.navigator = firmware::firmware_navigator_config();
   std::string option;
   while (args.next_option(option, print_eval_help)) {
@@ -100,6 +106,9 @@ int run_eval_command(int argc, char** argv) {
       options.jobs = static_cast<unsigned>(n);
     } else if (option == "--firmware-config") {
       // applied before the loop
+    } else if (option != "--robot-radius" && option != "--pgm-threshold" &&
+               parse_hnn_option(option, args, options.experiment.navigator.hnn, map_options)) {
+      // consumed (the network's parameters, as demo takes them)
     } else if (parse_robot_option(option, args, options.experiment.navigator)) {
       // consumed
     } else if (option == "--sonar-faults") {
@@ -115,6 +124,13 @@ int run_eval_command(int argc, char** argv) {
   }
   if (args.help_shown()) return kExitOk;
   if (!args.error().empty()) return usage_error(args.error());
+  {
+    // The suite's worlds fit a 128 x 128 planner: refuse parameters it would
+    // refuse before any run starts, with the planner's reason.
+    const auto probe = std::make_unique<Planner<128, 128>>();
+    const ParamCheck check = probe->set_params(navigator_planner_params(options.experiment.navigator));
+    if (check != ParamCheck::ok) return usage_error(to_message(check));
+  }
 
   const CampaignSuite suite = campaign_suite("", suite_seed);
   if (suite.pairs.empty()) {

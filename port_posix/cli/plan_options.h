@@ -32,6 +32,10 @@ int query_options_outcome(const Arguments& args, const MapQuery& query, const ch
 // Consumes one HNN or map option if `option` is one (--A --m --I --ks --dsafe --ku
 // --robot-radius --pgm-threshold); true when it was.
 bool parse_hnn_option(const std::string& option, Arguments& args, HnnParams& params, MapLoadOptions& map_options);
+// The network's options alone (no --robot-radius, which the navigator
+// sets from the robot, and no --pgm-threshold): for eval, whose worlds are
+// generated.
+const char* network_options_help();
 const char* hnn_options_help();
 
 // --firmware-config, for the commands that drive the robot (demo, eval):
