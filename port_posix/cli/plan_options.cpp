@@ -62,28 +62,28 @@ int query_options_outcome(const Arguments& args, const MapQuery& query, const ch
   return -1;
 }
 
+// The network's gains, shared by every command that takes them.
+#define SAFEPATH_NETWORK_GAINS_HELP                                                                              \
+  "  --A a              negative feedback gain (default 32; must exceed 8*m)\n"                                  \
+  "  --m m              lateral gain (default 1)\n"                                                              \
+  "  --I i              external input at the goal (default 1)\n"                                                \
+  "  --ks k             safety strength, extra cost ~ ks/d per cell near walls (default 5; 0 = shortest path)\n" \
+  "  --dsafe d          safety acts within d cells of an obstacle (default 5)\n"                                 \
+  "  --ku u             unknown-space strength: a cell the robot has not driven through\n"
+
 const char* hnn_options_help() {
-  return "  --A a              negative feedback gain (default 32; must exceed 8*m)\n"
-         "  --m m              lateral gain (default 1)\n"
-         "  --I i              external input at the goal (default 1)\n"
-         "  --ks k             safety strength, extra cost ~ ks/d per cell near walls (default 5; 0 = shortest path)\n"
-         "  --dsafe d          safety acts within d cells of an obstacle (default 5)\n"
-         "  --ku u             unknown-space strength: a cell the robot has not driven through\n"
-         "                     costs about (1 + u) times as much (default 1 where a robot drives:\n"
-         "                     demo, run; 0 for plan, bench and explore, which have no trail)\n"
-         "  --robot-radius r   block cells closer than r cells to an obstacle (default 0)\n"
-         "  --pgm-threshold t  PGM pixels darker than t*maxval are obstacles (default 0.5)\n";
+  return SAFEPATH_NETWORK_GAINS_HELP
+      "                     costs about (1 + u) times as much (default 1 where a robot drives:\n"
+      "                     demo, run; 0 for plan, bench and explore, which have no trail)\n"
+      "  --robot-radius r   block cells closer than r cells to an obstacle (default 0)\n"
+      "  --pgm-threshold t  PGM pixels darker than t*maxval are obstacles (default 0.5)\n";
 }
 
 const char* network_options_help() {
-  return "  --A a              negative feedback gain (default 32; must exceed 8*m)\n"
-         "  --m m              lateral gain (default 1)\n"
-         "  --I i              external input at the goal (default 1)\n"
-         "  --ks k             safety strength, extra cost ~ ks/d per cell near walls (default 5; 0 = shortest path)\n"
-         "  --dsafe d          safety acts within d cells of an obstacle (default 5)\n"
-         "  --ku u             unknown-space strength: a cell the robot has not driven through\n"
-         "                     costs about (1 + u) times as much (default 1; 0 with --firmware-config)\n";
+  return SAFEPATH_NETWORK_GAINS_HELP
+      "                     costs about (1 + u) times as much (default 1; 0 with --firmware-config)\n";
 }
+#undef SAFEPATH_NETWORK_GAINS_HELP
 
 bool wants_firmware_config(int argc, char** argv, int first) {
   for (int k = first; k < argc; ++k) {
