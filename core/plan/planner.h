@@ -99,9 +99,11 @@ enum class PlannerMemory : unsigned char { fast, compact, compact_fpu };
 // about 360 x 360, and on larger ones saturated at 65535 (clearances up to
 // 255.99 cells, far beyond what the C-space and the weights read), which
 // saves 2 bytes per cell against 32 bits.
-// The fast layout stores its path as steps (step_path.h: 0.63 bytes per
-// cell of capacity against 4 for 32-bit indices); the compact ones, whose
-// paths are short, as indices.
+// The path: as steps (step_path.h: 0.63 bytes per cell of capacity
+// against 2 or 4 for indices) in the fast layout and in compact_fpu (the
+// M4F image: 1.5 KB of RAM less), as indices in compact, whose part (the
+// M0+) has 64 KiB of flash, nearly all used, and the step decoder costs
+// about 240 B of it.
 template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells, bool UnknownCost>
 struct PlannerStorage {
   using Field = HnnField<W, H, MaxSafeDistanceCells>;
@@ -127,6 +129,8 @@ template <int W, int H, int MaxSafeDistanceCells, bool UnknownCost>
 struct PlannerStorage<W, H, PlannerMemory::compact_fpu, MaxSafeDistanceCells, UnknownCost>
     : CompactDistances<W, H, MaxSafeDistanceCells> {
   using Field = PagedHnnField<W, H, MaxSafeDistanceCells, UnknownCost>;
+  template <std::size_t Capacity>
+  using PathFor = StepPath<GridShape<W, H>, Capacity>;
 };
 
 // UnknownCost (compact layouts): give them the unknown-space weights too,
