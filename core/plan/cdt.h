@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "core/plan/grid.h"
 
@@ -28,8 +29,16 @@ inline constexpr std::uint32_t kWholeMapClasses = 0xFFFFFFFFu;
 // obstacles, same order). A microcontroller has no store forwarding to
 // stall and no deep pipeline to flush, so there both only cost
 // instructions and flash.
+// The largest class's size, kept by host searches only: a member more in
+// a microcontroller's planner moves the offsets its loops address and cost
+// the M4F about 5,000 instructions a tick.
+struct LargestClassMemo {
+  std::size_t largest_class_ = 0;
+};
+struct NoLargestClassMemo {};
+
 template <int W, int H, bool ForHost = true>
-class ConstrainedDistance {
+class ConstrainedDistance : private std::conditional_t<ForHost, LargestClassMemo, NoLargestClassMemo> {
  public:
   using Shape = GridShape<W, H>;
   using Index = typename Shape::Index;
@@ -58,7 +67,9 @@ class ConstrainedDistance {
     }
     order_count_ = 0;
     bounded_ = false;
+    if constexpr (ForHost) this->largest_class_ = 0;
     if (flags[target] & cell_flag::kBlocked) return 0;
+    if constexpr (ForHost) this->largest_class_ = 1;
     flags[target] = static_cast<std::uint8_t>(flags[target] | cell_flag::kReached);
     order_[order_count_++] = target;
     constexpr std::uint8_t kClosed = cell_flag::kBlocked | cell_flag::kReached;
@@ -78,6 +89,9 @@ class ConstrainedDistance {
     for (std::size_t head = 0; head < count; ++head) {
       if (head == class_end) {
         if (ForHost) interleave(head, count);
+        if constexpr (ForHost) {
+          if (count - head > this->largest_class_) this->largest_class_ = count - head;
+        }
         class_end = count;
         ++head_class;  // the queue now holds all of class head_class
         if (bounded && last_class == kWholeMap && (flags[start] & cell_flag::kReached)) {
@@ -153,6 +167,17 @@ class ConstrainedDistance {
   // unmarked but may be reachable).
   bool bounded() const { return bounded_; }
   const Index* order() const { return order_; }
+  // Cells in the largest class of the last search (0 when it reached
+  // nothing; host searches only, 1 on a microcontroller's): any two cells
+  // of the order at least 3 times this many places apart lie at least 3
+  // classes apart (HnnField::sweep_pair).
+  std::size_t largest_class() const {
+    if constexpr (ForHost) {
+      return this->largest_class_;
+    } else {
+      return 1;
+    }
+  }
 
  private:
   // Within a class the order is free (all its cells lie at one distance from

@@ -54,6 +54,8 @@ class HnnField {
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
   static constexpr bool kUnknownCost = true;  // HnnParams::ku is honoured
+  // Budgeted sweeps may run two at a time (sweep_pair): a host's caches.
+  static constexpr bool kSweepsInPairs = true;
   // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
   void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
   void clear() { reset(); }
@@ -79,53 +81,49 @@ class HnnField {
                                 const DistSq* dist_sq) {
     if (count == 0) return 0.0f;
     float max_rise = update_target(order[0], flags, dist_sq);
-    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
-    const lanes::I4 middle_offset = {0, ExtFloat::kZeroExponent, 0, ExtFloat::kZeroExponent};
-    const lanes::I4 no_fraction = {0, 0, 0, 0};
     const bool prefetch = kPrefetch && count >= kPrefetchFromCells;
     for (std::size_t q = 1; q < count; ++q) {
-      const std::size_t i = order[q];
-      if (prefetch && q + kPrefetchAhead < count) {
-        const std::size_t ahead = order[q + kPrefetchAhead];
-        __builtin_prefetch(mantissa_ + ahead - kStride - 1);
-        __builtin_prefetch(exponent_ + ahead - kStride - 1);
-        __builtin_prefetch(mantissa_ + ahead - 1);
-        __builtin_prefetch(exponent_ + ahead - 1);
-        __builtin_prefetch(mantissa_ + ahead + kStride - 1);
-        __builtin_prefetch(exponent_ + ahead + kStride - 1);
-        __builtin_prefetch(flags + ahead);
-        __builtin_prefetch(dist_sq + ahead);
-      }
-      // Three rows of four lanes: (x-1, x, x+1, x+2) above, level, below.
-      // Per-lane exponent offsets and weight fraction bits carry w0; the
-      // corner-cutting rule and unused lanes push the exponent to "zero".
-      const std::uint8_t cell_flags = flags[i];
-      const RowLanes& rows = row_lanes_[cell_flags >> cell_flag::kDiagonalShift];
-      const std::size_t above = i - kStride - 1;
-      const std::size_t level = i - 1;
-      const std::size_t below = i + kStride - 1;
-      const lanes::I4 e_above = lanes::load(exponent_ + above) + rows.above_offset;
-      const lanes::I4 e_level = lanes::load(exponent_ + level) + middle_offset;
-      const lanes::I4 e_below = lanes::load(exponent_ + below) + rows.below_offset;
-      const std::int32_t top = lanes::horizontal_max(lanes::max(lanes::max(e_above, e_level), e_below));
-      if (top < ExtFloat::kZeroThreshold) continue;  // no neighbour reached yet
-      const lanes::I4 top4 = {top, top, top, top};
-      const lanes::F4 terms =
-          lanes::load(mantissa_ + above) * lanes::scaled_pow2_negative(top4 - e_above, rows.above_fraction) +
-          lanes::load(mantissa_ + level) * lanes::scaled_pow2_negative(top4 - e_level, no_fraction) +
-          lanes::load(mantissa_ + below) * lanes::scaled_pow2_negative(top4 - e_below, rows.below_fraction);
-      const float sum = lanes::horizontal_sum(terms);
-      const ExtFloat& coefficient = coefficient_[coefficient_slot<kCoefficientHalf>(dist_sq[i], cell_flags)];
-      const ExtFloat updated = ext_normalise_positive(sum * coefficient.mantissa, top + coefficient.exponent);
-      if (TrackRise) {
-        const ExtFloat old{mantissa_[i], exponent_[i]};
-        if (!ext_less(old, updated)) continue;
-        max_rise = larger_rise(max_rise, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
-      }
-      mantissa_[i] = updated.mantissa;
-      exponent_[i] = updated.exponent;
+      if (prefetch && q + kPrefetchAhead < count) prefetch_cell(order[q + kPrefetchAhead], flags, dist_sq);
+      max_rise = update_cell<TrackRise>(order[q], flags, dist_sq, max_rise);
     }
     return max_rise;
+  }
+
+  // Two sweeps in one pass, with the same result bit for bit: the second
+  // runs `lag` places behind the first. With lag >= 3 * the order's largest
+  // class (ConstrainedDistance::largest_class), the cell the second sweep
+  // updates lies at least 3 classes below the one the first sweep updates
+  // in the same step. A cell reads only neighbours within 2 classes of its
+  // own (orthogonal ones within 1; a legal diagonal has both side cells
+  // free, so within 2), so each update reads exactly the values it reads
+  // when the sweeps run one after the other: the first sweep's cell, none
+  // the second has touched; the second's, every cell of up to 2 classes
+  // above it already swept once. What it saves is memory traffic: the
+  // second sweep reads the rows the first brought into the caches a few
+  // classes ago (on a 1024 x 1024 map the sweeps' time fell by about a
+  // quarter, on 512 x 512 maps by about a tenth).
+  template <typename DistSq>
+  SAFEPATH_HOT_LOOP void sweep_pair(const Index* order, std::size_t count, const std::uint8_t* flags,
+                                    const DistSq* dist_sq, std::size_t lag) {
+    if (count == 0) return;
+    if (lag < 1) lag = 1;
+    (void)update_target(order[0], flags, dist_sq);
+    const bool prefetch = kPrefetch && count >= kPrefetchFromCells;
+    const std::size_t steps = count + lag;
+    for (std::size_t q = 1; q < steps; ++q) {
+      if (q < count) {
+        if (prefetch && q + kPrefetchAhead < count) prefetch_cell(order[q + kPrefetchAhead], flags, dist_sq);
+        (void)update_cell<false>(order[q], flags, dist_sq, 0.0f);
+      }
+      if (q >= lag) {
+        const std::size_t behind = q - lag;
+        if (behind == 0) {
+          (void)update_target(order[0], flags, dist_sq);
+        } else {
+          (void)update_cell<false>(order[behind], flags, dist_sq, 0.0f);
+        }
+      }
+    }
   }
 
   ExtFloat potential(std::size_t padded_index) const {
@@ -156,6 +154,59 @@ class HnnField {
     lanes::I4 below_fraction;
   };
   static constexpr int kDiagonalMaskCount = 16;
+
+  // The rows a later update of cell i reads, and its flags and distance.
+  template <typename DistSq>
+  SAFEPATH_HOT_HELPER void prefetch_cell(std::size_t i, const std::uint8_t* flags, const DistSq* dist_sq) const {
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    __builtin_prefetch(mantissa_ + i - kStride - 1);
+    __builtin_prefetch(exponent_ + i - kStride - 1);
+    __builtin_prefetch(mantissa_ + i - 1);
+    __builtin_prefetch(exponent_ + i - 1);
+    __builtin_prefetch(mantissa_ + i + kStride - 1);
+    __builtin_prefetch(exponent_ + i + kStride - 1);
+    __builtin_prefetch(flags + i);
+    __builtin_prefetch(dist_sq + i);
+  }
+
+  // One cell's update (not the target's). Three rows of four lanes: (x-1,
+  // x, x+1, x+2) above, level, below. Per-lane exponent offsets and weight
+  // fraction bits carry w0; the corner-cutting rule and unused lanes push
+  // the exponent to "zero". With TrackRise the cell keeps max(old, new) and
+  // the largest rise so far is returned.
+  template <bool TrackRise, typename DistSq>
+  SAFEPATH_HOT_HELPER float update_cell(std::size_t i, const std::uint8_t* flags, const DistSq* dist_sq,
+                                        float max_rise) {
+    constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
+    const lanes::I4 middle_offset = {0, ExtFloat::kZeroExponent, 0, ExtFloat::kZeroExponent};
+    const lanes::I4 no_fraction = {0, 0, 0, 0};
+    const std::uint8_t cell_flags = flags[i];
+    const RowLanes& rows = row_lanes_[cell_flags >> cell_flag::kDiagonalShift];
+    const std::size_t above = i - kStride - 1;
+    const std::size_t level = i - 1;
+    const std::size_t below = i + kStride - 1;
+    const lanes::I4 e_above = lanes::load(exponent_ + above) + rows.above_offset;
+    const lanes::I4 e_level = lanes::load(exponent_ + level) + middle_offset;
+    const lanes::I4 e_below = lanes::load(exponent_ + below) + rows.below_offset;
+    const std::int32_t top = lanes::horizontal_max(lanes::max(lanes::max(e_above, e_level), e_below));
+    if (top < ExtFloat::kZeroThreshold) return max_rise;  // no neighbour reached yet
+    const lanes::I4 top4 = {top, top, top, top};
+    const lanes::F4 terms =
+        lanes::load(mantissa_ + above) * lanes::scaled_pow2_negative(top4 - e_above, rows.above_fraction) +
+        lanes::load(mantissa_ + level) * lanes::scaled_pow2_negative(top4 - e_level, no_fraction) +
+        lanes::load(mantissa_ + below) * lanes::scaled_pow2_negative(top4 - e_below, rows.below_fraction);
+    const float sum = lanes::horizontal_sum(terms);
+    const ExtFloat& coefficient = coefficient_[coefficient_slot<kCoefficientHalf>(dist_sq[i], cell_flags)];
+    const ExtFloat updated = ext_normalise_positive(sum * coefficient.mantissa, top + coefficient.exponent);
+    if (TrackRise) {
+      const ExtFloat old{mantissa_[i], exponent_[i]};
+      if (!ext_less(old, updated)) return max_rise;
+      max_rise = larger_rise(max_rise, relative_rise(old.mantissa, old.exponent, updated.mantissa, updated.exponent));
+    }
+    mantissa_[i] = updated.mantissa;
+    exponent_[i] = updated.exponent;
+    return max_rise;
+  }
 
   // Lane j of the row above is neighbour (x - 1 + j, y - 1): NW (7), N (3),
   // NE (5), unused; below: SW (6), S (2), SE (4), unused.

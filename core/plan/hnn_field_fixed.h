@@ -62,6 +62,7 @@ class FixedHnnField {
 
   static constexpr double kExponentRangeBits = kDefaultExponentRangeBits;
   static constexpr bool kUnknownCost = UnknownCost;  // else HnnParams::ku must be 0
+  static constexpr bool kSweepsInPairs = false;      // one at a time: a microcontroller has no data cache to spare it
   // Nothing to do when the map changes (PagedHnnField keeps per-cell pages).
   void map_changed(std::int32_t, std::int32_t, std::int32_t, std::int32_t) {}
   void clear() { reset(); }

@@ -72,6 +72,7 @@ class PagedHnnField {
   // whole-grid path by it), 5462 pages from page 0.
   static constexpr double kExponentRangeBits = static_cast<double>(1 << 20);
   static constexpr bool kUnknownCost = UnknownCost;  // else HnnParams::ku must be 0
+  static constexpr bool kSweepsInPairs = false;      // one at a time: a microcontroller has no data cache to spare it
 
   PagedHnnField() { clear(); }
 

@@ -17,3 +17,8 @@
 #else
 #define SAFEPATH_HOT_LOOP
 #endif
+
+// A helper of a hot loop: inlined into each clone, so that it is compiled
+// for the clone's instruction set (called out of line it would be the
+// baseline's, and the AVX2 clone would lose what it is for).
+#define SAFEPATH_HOT_HELPER __attribute__((always_inline)) inline

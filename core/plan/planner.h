@@ -453,6 +453,16 @@ class Planner {
       ++report.sweeps_run;
       ++field_sweeps_;
       if (!budget.until_converged) {
+        if constexpr (Storage::Field::kSweepsInPairs) {
+          if (s + 1 < limit) {
+            // Two at once, the same values (HnnField::sweep_pair).
+            field_.sweep_pair(cdt_.order(), cdt_.reachable_count(), flags_, dist_sq_, 3 * cdt_.largest_class());
+            ++s;
+            ++report.sweeps_run;
+            ++field_sweeps_;
+            continue;
+          }
+        }
         field_.template sweep<false>(cdt_.order(), cdt_.reachable_count(), flags_, dist_sq_);
         continue;
       }

@@ -166,3 +166,111 @@ static_assert(is_potential_field<HnnField<16, 16, 8>, std::uint16_t>::value, "fa
 static_assert(is_potential_field<FixedHnnField<16, 16, 8>, std::uint8_t>::value, "fixed-point layout");
 static_assert(is_potential_field<PagedHnnField<16, 16, 8>, std::uint8_t>::value, "paged-float layout");
 static_assert(!is_potential_field<FieldWithoutSweep, std::uint8_t>::value, "no sweep: not a field");
+
+// Two sweeps in one pass (HnnField::sweep_pair, which the planner runs for
+// every pair of budgeted sweeps) leave every cell's potential bit for bit as
+// one sweep per decision does, twice: the second decision keeps the field and
+// the order (same map, start and goal). On every kind of generated map, 2 and
+// 3 sweeps, whole-map and bounded orders, with and without the safety and
+// unknown-space weights.
+TEST_CASE("two sweeps in one pass equal two sweeps one after the other, bit for bit") {
+  constexpr int kSize = 48;
+  using P = Planner<kSize, kSize>;
+  auto paired = std::make_unique<P>();
+  auto single = std::make_unique<P>();
+  int compared = 0;
+  for (std::uint32_t seed = 1; seed <= 60; ++seed) {
+    const auto map = seed % 3 == 0   ? posix::maze_map(kSize, kSize, 1 + seed % 3, seed)
+                     : seed % 3 == 1 ? posix::random_blocks_map(kSize, kSize, 0.1 + 0.02 * (seed % 10), seed)
+                                     : posix::rooms_map(kSize, kSize, 11, 3, seed);
+    const Cell goal = posix::nearest_free(map, static_cast<int>(seed * 7 % kSize), static_cast<int>(seed * 3 % kSize));
+    const Cell start = posix::nearest_free(map, kSize - 1 - goal.x, kSize - 1 - goal.y);
+    HnnParams params;
+    params.ks = seed % 2 == 0 ? 5.0 : 0.0;
+    params.ku = seed % 4 == 1 ? 1.0 : 0.0;
+    for (P* planner : {paired.get(), single.get()}) {
+      posix::load_obstacles(*planner, map);
+      REQUIRE(planner->set_params(params) == ParamCheck::ok);
+      for (int x = 0; x < kSize; x += 3) {  // a trail, so that ku matters
+        if (!map.is_blocked(x, kSize / 2)) planner->set_proven(Cell{x, kSize / 2});
+      }
+    }
+    const std::uint32_t sweeps = 2 + seed % 2;
+    SweepBudget budget;
+    budget.sweeps = sweeps;
+    budget.classes_beyond_start = seed % 5 == 0 ? 4 : SweepBudget::kWholeMap;
+    const PlanStatus status = paired->plan(start, goal, budget);
+    SweepBudget one = budget;
+    one.sweeps = 1;
+    PlanStatus single_status = PlanStatus::no_path;
+    for (std::uint32_t s = 0; s < sweeps; ++s) single_status = single->plan(start, goal, one);
+    REQUIRE(status == single_status);
+    if (status != PlanStatus::ok) continue;
+    REQUIRE(paired->reachable_count() == single->reachable_count());
+    for (int y = 0; y < kSize; ++y) {
+      for (int x = 0; x < kSize; ++x) {
+        const ExtFloat a = paired->potential(Cell{x, y});
+        const ExtFloat b = single->potential(Cell{x, y});
+        REQUIRE(a.exponent == b.exponent);
+        REQUIRE(a.mantissa == b.mantissa);
+      }
+    }
+    REQUIRE(paired->path().size() == single->path().size());
+    ++compared;
+  }
+  CHECK(compared >= 50);
+}
+
+// The lag is what makes the pass exact: with the second sweep one place
+// behind the first, the first reads cells the second has already raised,
+// and the field comes out different (here, on an open map).
+TEST_CASE("two sweeps in one pass: a lag below three classes changes the field") {
+  constexpr int kSize = 24;
+  using Shape = GridShape<kSize, kSize>;
+  auto flags = std::make_unique<std::uint8_t[]>(Shape::kPaddedCells);
+  auto dist_sq = std::make_unique<std::uint16_t[]>(Shape::kPaddedCells);
+  // Open map: the border blocked, every inner cell with all four diagonals legal.
+  for (std::size_t i = 0; i < Shape::kPaddedCells; ++i) {
+    const Cell c = Shape::cell(i);
+    const bool inside = c.x >= 0 && c.y >= 0 && c.x < kSize && c.y < kSize;
+    flags[i] = inside ? static_cast<std::uint8_t>(0xF0u | cell_flag::kProven) : cell_flag::kObstacle;
+    dist_sq[i] = inside ? 65535 : 0;
+  }
+  // A CDT order from the centre (4-connected BFS) and its largest class.
+  std::vector<Shape::Index> order{Shape::index(Cell{kSize / 2, kSize / 2})};
+  std::vector<int> class_of(Shape::kPaddedCells, -1);
+  class_of[order[0]] = 0;
+  for (std::size_t head = 0; head < order.size(); ++head) {
+    for (int k = 0; k < kOrthogonalCount; ++k) {
+      const std::size_t j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(order[head]) + Shape::kOffset[k]);
+      if ((flags[j] & cell_flag::kObstacle) || class_of[j] >= 0) continue;
+      class_of[j] = class_of[order[head]] + 1;
+      order.push_back(static_cast<Shape::Index>(j));
+    }
+  }
+  std::vector<std::size_t> class_size(static_cast<std::size_t>(class_of[order.back()]) + 1, 0);
+  for (const auto i : order) ++class_size[static_cast<std::size_t>(class_of[i])];
+  const std::size_t largest = *std::max_element(class_size.begin(), class_size.end());
+  auto sequential = std::make_unique<HnnField<kSize, kSize, 8>>();
+  auto paired = std::make_unique<HnnField<kSize, kSize, 8>>();
+  HnnParams params;
+  params.ks = 0.0;
+  for (auto* field : {sequential.get(), paired.get()}) {
+    field->set_params(params);
+    field->clear();
+  }
+  for (int s = 0; s < 2; ++s) (void)sequential->sweep<false>(order.data(), order.size(), flags.get(), dist_sq.get());
+  const auto differing = [&]() {
+    std::size_t n = 0;
+    for (const auto i : order) {
+      const ExtFloat a = sequential->potential(i), b = paired->potential(i);
+      if (a.exponent != b.exponent || a.mantissa != b.mantissa) ++n;
+    }
+    return n;
+  };
+  paired->sweep_pair(order.data(), order.size(), flags.get(), dist_sq.get(), 3 * largest);
+  CHECK(differing() == 0);
+  paired->clear();
+  paired->sweep_pair(order.data(), order.size(), flags.get(), dist_sq.get(), 1);
+  CHECK(differing() > 0);
+}
