@@ -101,7 +101,7 @@ class HnnField {
   // above it already swept once. What it saves is memory traffic: the
   // second sweep reads the rows the first brought into the caches a few
   // classes ago (on a 1024 x 1024 map the sweeps' time fell by about a
-  // quarter, on 512 x 512 maps by about a tenth).
+  // quarter, on 512 x 512 maps by 0 to 7%).
   template <typename DistSq>
   SAFEPATH_HOT_LOOP void sweep_pair(const Index* order, std::size_t count, const std::uint8_t* flags,
                                     const DistSq* dist_sq, std::size_t lag) {
