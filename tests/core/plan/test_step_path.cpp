@@ -56,6 +56,9 @@ TEST_CASE("step path: refuses a cell that is not a neighbour of the last, and an
   StepPath<Shape, 3> path;
   REQUIRE(path.push(Shape::index(Cell{5, 5})));
   CHECK_FALSE(path.push(Shape::index(Cell{7, 5})));  // two cells away
+  CHECK_FALSE(path.push(Shape::index(Cell{5, 7})));  // two rows down
+  CHECK_FALSE(path.push(Shape::index(Cell{7, 6})));  // a knight's move
+  CHECK_FALSE(path.push(Shape::index(Cell{3, 4})));
   CHECK_FALSE(path.push(Shape::index(Cell{5, 5})));  // the same cell is no step
   CHECK(path.size() == 1);
   REQUIRE(path.push(Shape::index(Cell{6, 6})));
