@@ -22,13 +22,6 @@ namespace safepath {
 // SweepBudget::classes_beyond_start).
 inline constexpr std::uint32_t kWholeMapClasses = 0xFFFFFFFFu;
 
-// ForHost: tuned for a host CPU. Each class is reordered (see interleave())
-// and neighbours are visited without branches: on random walls the branch
-// on "closed" is mispredicted about once per cell, which cost a host about
-// 60% of the search (1.9 against 0.7 ms on a 500 x 500 map of 20% random
-// obstacles, same order). A microcontroller has no store forwarding to
-// stall and no deep pipeline to flush, so there both only cost
-// instructions and flash.
 // The largest class's size, kept by host searches only: a member more in
 // a microcontroller's planner moves the offsets its loops address and cost
 // the M4F about 5,000 instructions a tick.
@@ -37,6 +30,13 @@ struct LargestClassMemo {
 };
 struct NoLargestClassMemo {};
 
+// ForHost: tuned for a host CPU. Each class is reordered (see interleave())
+// and neighbours are visited without branches: on random walls the branch
+// on "closed" is mispredicted about once per cell, which cost a host about
+// 60% of the search (1.9 against 0.7 ms on a 500 x 500 map of 20% random
+// obstacles, same order). A microcontroller has no store forwarding to
+// stall and no deep pipeline to flush, so there both only cost
+// instructions and flash.
 template <int W, int H, bool ForHost = true>
 class ConstrainedDistance : private std::conditional_t<ForHost, LargestClassMemo, NoLargestClassMemo> {
  public:

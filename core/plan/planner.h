@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 
 #include "core/plan/cdt.h"
 #include "core/plan/distance_transform.h"
@@ -108,14 +109,10 @@ template <int W, int H, PlannerMemory Memory, int MaxSafeDistanceCells, bool Unk
 struct PlannerStorage {
   using Field = HnnField<W, H, MaxSafeDistanceCells>;
   using DistSq = std::uint16_t;
-  template <std::size_t Capacity>
-  using PathFor = StepPath<GridShape<W, H>, Capacity>;
 };
 template <int W, int H, int MaxSafeDistanceCells>
 struct CompactDistances {
   using DistSq = std::uint8_t;
-  template <std::size_t Capacity>
-  using PathFor = PathBuffer<typename GridShape<W, H>::Index, Capacity>;
   static_assert(H + 2 <= 255, "compact planners keep column distances in a byte: H + 2 <= 255");
   static_assert(MaxSafeDistanceCells * MaxSafeDistanceCells < 255,
                 "compact planners saturate squared distances at 255: MaxSafeDistanceCells <= 15");
@@ -129,8 +126,6 @@ template <int W, int H, int MaxSafeDistanceCells, bool UnknownCost>
 struct PlannerStorage<W, H, PlannerMemory::compact_fpu, MaxSafeDistanceCells, UnknownCost>
     : CompactDistances<W, H, MaxSafeDistanceCells> {
   using Field = PagedHnnField<W, H, MaxSafeDistanceCells, UnknownCost>;
-  template <std::size_t Capacity>
-  using PathFor = StepPath<GridShape<W, H>, Capacity>;
 };
 
 // UnknownCost (compact layouts): give them the unknown-space weights too,
@@ -144,7 +139,9 @@ class Planner {
   using Index = typename Shape::Index;
   using Storage = PlannerStorage<W, H, Memory, MaxSafeDistanceCells, UnknownCost>;
   using DistSq = typename Storage::DistSq;
-  using Path = typename Storage::template PathFor<MaxPathCells>;
+  // The path's storage: see "The path" above PlannerStorage.
+  using Path = std::conditional_t<Memory == PlannerMemory::compact, PathBuffer<Index, MaxPathCells>,
+                                  StepPath<Shape, MaxPathCells>>;
   static_assert(
       is_potential_field<typename Storage::Field, DistSq>::value,
       "a potential field provides set_params, clear, reset, map_changed, sweep<TrackRise, DistSq>, potential, "
