@@ -31,6 +31,7 @@ add_executable(safepath_tests
   core/nav/test_navigator_speed.cpp
   core/nav/test_look_ahead.cpp
   core/nav/test_proximity_guard.cpp
+  core/nav/test_unseen_space.cpp
 )
 target_compile_definitions(safepath_tests PRIVATE SAFEPATH_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                                   SAFEPATH_WORLDS_DIR="${PROJECT_SOURCE_DIR}/port_posix/worlds")
@@ -104,6 +105,8 @@ safepath_cli_case(eval_bad_guard 2 stderr "--guard-mm needs 0 to 500" eval --gua
 safepath_cli_case(demo_bad_margin 2 stderr "--margin-mm needs 0 to 500" demo --margin-mm 501)
 safepath_cli_case(eval_bad_margin_strength 2 stderr "--margin-strength needs 0 to 100" eval --margin-strength 101)
 safepath_cli_case(demo_bad_trail_credit 2 stderr "--trail-credit-m needs 0 to 10 (m)" demo --trail-credit-m 11)
+safepath_cli_case(demo_bad_unseen_speed 2 stderr "--unseen-speed needs 0 to 1000 (mm/s)" demo --unseen-speed -5)
+safepath_cli_case(eval_unseen_speed_off_one_run 0 stdout "\"summary\":{\"runs\":1,\"round_trips\":1,\"runs_with_contact\":0" eval --pairs 1 --seeds 1 --jobs 1 --unseen-speed 0 --json)
 safepath_cli_case(eval_bad_himm_threshold 2 stderr "--himm-threshold needs 1 to 15" eval --himm-threshold 0)
 safepath_cli_case(eval_bad_network 2 stderr "A must be strictly greater than 2*m*d" eval --A 8)
 safepath_cli_case(eval_refuses_robot_radius 2 stderr "unknown option '--robot-radius'" eval --robot-radius 3)

@@ -18,6 +18,7 @@
 #include "core/nav/proximity_guard.h"
 #include "core/nav/robot_data.h"
 #include "core/nav/sonar_health.h"
+#include "core/nav/unseen_space.h"
 #include "core/plan/planner.h"
 
 namespace safepath {
@@ -101,6 +102,10 @@ struct NavigatorConfig {
   HimmConfig himm{};
   FollowerConfig follower{};
   ProximityGuardConfig guard{};
+  // Towards cells neither an echo nor the robot's body has shown free, at
+  // most 100 mm/s, stopping distance permitting (core/nav/unseen_space.h:
+  // a thin wall met diagonally is invisible to the ring until it is near).
+  UnseenSpaceConfig unseen{};
   SonarHealthConfig sonar_health{};
   // robot_radius_cells is set from robot_radius_mm. ku = 1: a cell the
   // robot's centre has not been through counts about double, so the way
@@ -175,10 +180,14 @@ struct NavigatorOutput {
 // PlannerT: the planner's memory layout and capacities; microcontroller
 // builds use a compact planner with a short path buffer (the follower only
 // needs the path's first cells, so a path_too_long prefix is followed).
-template <int W, int H, typename PlannerT = Planner<W, H>>
+// UnseenLimit: whether the unseen-space speed limit is built in
+// (NavigatorConfig::unseen); only the Cortex-M0+ image, whose flash it
+// does not fit, goes without (core/app/firmware_config.h).
+template <int W, int H, typename PlannerT = Planner<W, H>, bool UnseenLimit = true>
 class Navigator {
  public:
   using PlannerType = PlannerT;
+  static constexpr bool kUnseenLimit = UnseenLimit;
   static_assert(PlannerT::kWidth == W && PlannerT::kHeight == H,
                 "the planner's grid is the navigator's map: Navigator<W, H, Planner<W, H, ...>>");
   static constexpr std::size_t kMaxReadingsPerTick = 32;
@@ -347,12 +356,12 @@ class Navigator {
       const Evidence flank_evidence = echo ? Evidence::direct : Evidence::weak;
       for (int part = 0; part < 2; ++part) {
         himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], -flank_sin_[part]), flank_length, on_change,
-                        flank_evidence);
+                        flank_evidence, echo);
         himm_.clear_ray(sx / res, sy / res, axis.turned(flank_cos_[part], flank_sin_[part]), flank_length, on_change,
-                        flank_evidence);
+                        flank_evidence, echo);
       }
     }
-    himm_.clear_disc(pose_.x_m / res, pose_.y_m / res, config_.robot_radius_mm * 1e-3 / res, on_change);
+    himm_.mark_body(pose_.x_m / res, pose_.y_m / res, config_.robot_radius_mm * 1e-3 / res, on_change);
     // The trail, again only once the robot has moved a quarter cell.
     const double moved_x = pose_.x_m / res - trail_x_cells_, moved_y = pose_.y_m / res - trail_y_cells_;
     if (moved_x * moved_x + moved_y * moved_y >= 0.0625) {
@@ -462,9 +471,14 @@ class Navigator {
       state_ = NavigatorState::arrived;
       return;
     }
-    // The guard may only lower the speed (it never turns).
-    const double allowed =
-        guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
+    // The guard and the unseen-space limit may only lower the speed (they never turn).
+    double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
+    if constexpr (UnseenLimit) {
+      const double unseen = UnseenSpaceLimit::speed_limit_mm_s(
+          himm_, pose_, cmd.translation_mm_s, cmd.rotation_deg_s, res, config_.robot_radius_mm, config_.unseen,
+          config_.guard.latency_s, config_.guard.deceleration_mm_s2);
+      if (unseen < allowed) allowed = unseen;
+    }
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
     held_us_ = (cmd.translation_mm_s > 0 && out.translation_mm_s == 0) ? saturating_add(held_us_, elapsed_us) : 0;
     out.rotation_deg_s = cmd.rotation_deg_s;

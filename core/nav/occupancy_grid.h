@@ -6,7 +6,11 @@
 // or beyond the range limit mark nothing. What a cleared ray may lower
 // depends on its evidence (Evidence below): direct evidence lowers any
 // cell, weak evidence only cells that are not obstacles. The navigator
-// says which rays are which (core/nav/navigator.h, map_readings).
+// says which rays are which (core/nav/navigator.h, map_readings). A cell
+// an echo-bounded ray crossed since it was last raised, or that the robot's
+// body covered, is seen free (seen_free): the unseen-space speed limit
+// reads it (core/nav/unseen_space.h). A reading without an echo sees
+// nothing free: a wall met at a shallow angle answers that way too.
 // Why these rules: README, "The sonar map (HIMM)".
 #pragma once
 
@@ -77,7 +81,7 @@ class HimmGrid {
   template <typename OnChange>
   void update(double sx, double sy, RayDirection axis, double range_cells, double limit_cells, OnChange&& on_change) {
     const bool echo = range_cells < limit_cells;
-    if (!clear_ray(sx, sy, axis, echo ? range_cells : limit_cells, on_change)) return;
+    if (!clear_ray(sx, sy, axis, echo ? range_cells : limit_cells, on_change, Evidence::direct, echo)) return;
     if (!echo) return;
     // The echo comes from the obstacle's surface; the occupied cell lies
     // just beyond it (half a cell), not in the free cell before it.
@@ -87,11 +91,12 @@ class HimmGrid {
   }
 
   // Lowers every cell along a ray up to `length_cells` (no increment);
-  // false when the ray left the grid.
+  // false when the ray left the grid. `ends_in_echo`: the ray's sound came
+  // back from beyond these cells, so they are seen free.
   template <typename OnChange>
   bool clear_ray(double sx, double sy, double axis_rad, double length_cells, OnChange&& on_change,
-                 Evidence evidence = Evidence::direct) {
-    return clear_ray(sx, sy, RayDirection::of(axis_rad), length_cells, on_change, evidence);
+                 Evidence evidence = Evidence::direct, bool ends_in_echo = false) {
+    return clear_ray(sx, sy, RayDirection::of(axis_rad), length_cells, on_change, evidence, ends_in_echo);
   }
   // The walk samples the ray every half cell in 32.32 fixed point: integer
   // adds and shifts per step (a Cortex-M4F has no double-precision unit, so
@@ -99,7 +104,7 @@ class HimmGrid {
   // every target.
   template <typename OnChange>
   bool clear_ray(double sx, double sy, RayDirection axis, double length_cells, OnChange&& on_change,
-                 Evidence evidence = Evidence::direct) {
+                 Evidence evidence = Evidence::direct, bool ends_in_echo = false) {
     if (!(length_cells > 0.0)) return true;
     const double max_length = static_cast<double>(kMaxTouched);
     const double bounded_length = length_cells < max_length ? length_cells : max_length;
@@ -115,6 +120,7 @@ class HimmGrid {
       last_y = y;
       if (!inside(x, y)) return false;
       if (evidence == Evidence::direct || !occupied(x, y)) lower(x, y, on_change);
+      if (ends_in_echo) certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kSeenFreeBit);
     }
     return true;
   }
@@ -133,11 +139,22 @@ class HimmGrid {
     });
   }
   bool trail(int x, int y) const { return (certainty_[index(x, y)] & kTrailBit) != 0; }
+  bool seen_free(int x, int y) const { return (certainty_[index(x, y)] & (kTrailBit | kSeenFreeBit)) != 0; }
 
-  // The robot stands here: its cells are free whatever the sonar said.
+  // Forgets the cells whose centres lie within the disc: certainty 0, as
+  // after a failed search (the navigator's forgetting).
   template <typename OnChange>
   void clear_disc(double cx, double cy, double radius_cells, OnChange&& on_change) {
     for_disc(cx, cy, radius_cells, [&](int x, int y) { set(x, y, 0, on_change); });
+  }
+  // The robot's body stands on the disc: the cells whose centres lie inside
+  // it are free whatever the sonar said, and seen free.
+  template <typename OnChange>
+  void mark_body(double cx, double cy, double radius_cells, OnChange&& on_change) {
+    for_disc(cx, cy, radius_cells, [&](int x, int y) {
+      set(x, y, 0, on_change);
+      certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kSeenFreeBit);
+    });
   }
 
   std::uint8_t certainty(int x, int y) const { return value(index(x, y)); }
@@ -168,10 +185,12 @@ class HimmGrid {
       }
     }
   }
-  // The top bit of a cell's byte marks the robot's trail; the certainty
-  // (0..15) is the rest.
+  // The top bit of a cell's byte marks the robot's trail, the next one a
+  // cell seen free; the certainty (0..15) is the rest.
   static constexpr std::uint8_t kTrailBit = 0x80;
-  std::uint8_t value(std::size_t i) const { return static_cast<std::uint8_t>(certainty_[i] & ~kTrailBit); }
+  static constexpr std::uint8_t kSeenFreeBit = 0x40;
+  static constexpr std::uint8_t kCertaintyMask = 0x3F;
+  std::uint8_t value(std::size_t i) const { return static_cast<std::uint8_t>(certainty_[i] & kCertaintyMask); }
 
   // 32.32 fixed point, floored: exact for any coordinate a grid of this
   // size can hold (|v| < 2^31 cells); far outside values saturate, which
@@ -195,11 +214,11 @@ class HimmGrid {
 
   template <typename OnChange>
   void set(int x, int y, int value, OnChange& on_change) {
-    const int top = config_.max_certainty < 0x7F ? config_.max_certainty : 0x7F;  // below the trail bit
+    const int top = config_.max_certainty < kCertaintyMask ? config_.max_certainty : kCertaintyMask;  // below the flags
     const int clipped = value < 0 ? 0 : (value > top ? top : value);
     const bool was = occupied(x, y);
     const std::size_t i = index(x, y);
-    certainty_[i] = static_cast<std::uint8_t>((certainty_[i] & kTrailBit) | clipped);
+    certainty_[i] = static_cast<std::uint8_t>((certainty_[i] & (kTrailBit | kSeenFreeBit)) | clipped);
     if (was != occupied(x, y)) on_change(x, y);
   }
 
@@ -209,10 +228,12 @@ class HimmGrid {
   }
 
   // Growth-rate operator: temporary value + 0.5 * each of the 8 neighbours.
-  // A trail cell is never raised: the robot's body has been there.
+  // A trail cell is never raised: the robot's body has been there. Any
+  // other is no longer seen free: an echo came from it.
   template <typename OnChange>
   void raise(int x, int y, OnChange& on_change) {
     if (trail(x, y)) return;
+    certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] & ~kSeenFreeBit);
     int twice = 2 * (value(index(x, y)) + config_.increment);
     for (int ny = y - 1; ny <= y + 1; ++ny)
       for (int nx = x - 1; nx <= x + 1; ++nx)

@@ -27,6 +27,7 @@
 #include <cstdint>
 
 #include "core/math/elementary.h"
+#include "core/nav/arc_walk.h"
 #include "core/nav/grid_pose.h"
 
 namespace safepath {
@@ -183,28 +184,17 @@ class ProximityGuard {
     const bool map_near = map != nullptr && nearest_in_reach < map_reach * map_reach;
     const float map_start_d2 = nearest_in_reach < map_r2 ? nearest_in_reach : map_r2;
     if (near == 0 && !map_near) return config_.horizon_m;
-    // Walk the arc in float (single-precision FPU on the M4F): the heading
-    // turns by kappa * step per step (y down: a counter-clockwise rotation
-    // lowers the heading).
-    const double kappa = -rotation_deg_s * kPiValue / 180.0 / (speed_mm_s * 1e-3);  // rad per metre
+    // Walk the arc (core/nav/arc_walk.h).
     const double step = config_.step_m > 0.001 ? config_.step_m : 0.001;
     const double walked_m = needed_m < config_.horizon_m ? needed_m : config_.horizon_m;
     int steps = static_cast<int>(std::ceil(walked_m / step));
     if (steps > kMaxSteps) steps = kMaxSteps;
-    const math::SinCos turn = math::sin_cos(kappa * step);
-    const float turn_cos = static_cast<float>(turn.cos), turn_sin = static_cast<float>(turn.sin);
-    const float half_step = static_cast<float>(step * 0.5);
-    float hx = heading_x, hy = heading_y;
-    float x = static_cast<float>(pose.x_m), y = static_cast<float>(pose.y_m);
+    ArcWalk arc(pose, heading_x, heading_y, speed_mm_s, rotation_deg_s, step);
     const float r2 = static_cast<float>(guard_radius_m_ * guard_radius_m_);
     const float radius_filter = static_cast<float>(guard_radius_m_) * 1.0001f;
     for (int s = 1; s <= steps; ++s) {
-      // Mid-step heading for the chord, then the new heading.
-      const float nhx = hx * turn_cos - hy * turn_sin, nhy = hx * turn_sin + hy * turn_cos;
-      x += (hx + nhx) * half_step;
-      y += (hy + nhy) * half_step;
-      hx = nhx;
-      hy = nhy;
+      arc.advance();
+      const float x = arc.x_m(), y = arc.y_m();
       for (std::size_t i = 0; i < near; ++i) {
         const float dx = px[i] - x;
         if (std::fabs(dx) > radius_filter) continue;

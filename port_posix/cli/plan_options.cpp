@@ -119,6 +119,8 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
     read_bounded(option, args, 100, " (extra steps per cell)", navigator.surface_margin_strength);
   } else if (option == "--guard-mm") {
     read_bounded(option, args, 500, "", navigator.guard.guard_margin_mm);
+  } else if (option == "--unseen-speed") {
+    read_bounded(option, args, 1000, " (mm/s)", navigator.unseen.speed_mm_s);
   } else if (option == "--trail-credit-m") {
     read_bounded(option, args, 10, " (m)", navigator.trail_credit_m);
   } else if (option == "--himm-threshold") {

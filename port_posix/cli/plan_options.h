@@ -50,7 +50,8 @@ bool wants_firmware_config(int argc, char** argv, int first);
 
 // The robot's safety options, for the commands that drive it (demo, eval):
 // --margin-mm, --margin-to-surface, --margin-to-centre, --margin-strength,
-// --guard-mm, --trail-credit-m, --himm-threshold. True when `option` was one.
+// --guard-mm, --unseen-speed, --trail-credit-m, --himm-threshold. True when
+// `option` was one.
 bool parse_robot_option(const std::string& option, Arguments& args, NavigatorConfig& navigator);
 #define SAFEPATH_ROBOT_OPTIONS_HELP                                                             \
   "  --margin-mm D      clearance added to the 250 mm robot radius (default 50)\n"              \
@@ -62,6 +63,8 @@ bool parse_robot_option(const std::string& option, Arguments& args, NavigatorCon
   "  --margin-strength S extra steps each cell of the keep-out zone costs (default 10)\n"       \
   "  --guard-mm D       the closest the robot's disc may come to a remembered echo\n"           \
   "                     (the proximity guard; default 50)\n"                                    \
+  "  --unseen-speed V   the fastest the robot drives towards space no echo and no pass of\n"    \
+  "                     its body has shown free, mm/s (default 100; 0: no such limit)\n"        \
   "  --trail-credit-m L the follower counts up to L metres of path ahead on the robot's\n"      \
   "                     own trail as free (default 3; 0: the sonars alone)\n"                   \
   "  --himm-threshold T HIMM certainty from which a cell is an obstacle (1 to 15, default 4)\n"

@@ -1,8 +1,9 @@
 // The speed law does not trust one reading: a disc's free distance shrinks
 // at once but grows by at most free_growth_mm per reading, from zero at the
 // start, so a single no-echo reading cannot release full speed; driving
-// consumes it until the next reading; and the path ahead on the robot's own
-// trail counts as free (the trail credit).
+// consumes it until the next reading; the path ahead on the robot's own
+// trail counts as free (the trail credit); and towards space nothing has
+// shown free the robot drives at most the unseen-space speed.
 #include <cmath>
 
 #include "core/nav/navigator.h"
@@ -13,11 +14,12 @@ using namespace safepath;
 namespace {
 Navigator<100, 100> g_speed_navigator;
 
-// The navigator configured with defaults, its robot at (1.55, 5.05) facing
-// a goal straight ahead in free space; one front disc reading `reading`.
-NavigatorInput start_with_one_disc(const SonarReading& reading) {
+// The navigator configured with `config` (the defaults unless given), its
+// robot at (1.55, 5.05) facing a goal straight ahead in free space; one
+// front disc reading `reading`.
+NavigatorInput start_with_one_disc(const SonarReading& reading, const NavigatorConfig& config = NavigatorConfig{}) {
   static const SonarMount mounts[1] = {{166, 27, 10}};
-  REQUIRE(g_speed_navigator.configure(NavigatorConfig{}) == ParamCheck::ok);
+  REQUIRE(g_speed_navigator.configure(config) == ParamCheck::ok);
   g_speed_navigator.set_origin(GridPose{1.55, 5.05, 0.0});
   g_speed_navigator.set_goal(Cell{90, 50});
   NavigatorInput in;
@@ -121,11 +123,14 @@ TEST_CASE("Speed law: the free distance starts at zero and grows by the bound pe
 // it to the sonar's speed; off the trail the same echo does.
 TEST_CASE("Speed law: a path on the robot's trail is driven faster than the sonar's free distance allows",
           "[core][navigator][speed]") {
-  const NavigatorConfig config;
+  // The trail credit alone: nothing is heard here, so beside the trail all
+  // is unseen, which the unseen-space limit (checked at the end) caps.
+  NavigatorConfig config;
+  config.unseen.speed_mm_s = 0.0;
   const double sonar_bound_mm_s = config.follower.free_distance_gain_per_s * (400.0 - config.follower.stop_margin_mm);
   // Out: 1.5 m along +x in 25 mm steps, nothing heard.
   SonarReading reading{0, 5000, 0, true};
-  NavigatorInput in = start_with_one_disc(reading);
+  NavigatorInput in = start_with_one_disc(reading, config);
   std::uint64_t now_us = 0;
   for (int step = 0; step <= 60; ++step, now_us += 100000) {
     in.now_us = now_us;
@@ -152,8 +157,32 @@ TEST_CASE("Speed law: a path on the robot's trail is driven faster than the sona
 
   // The same echo with no trail ahead: the sonar's speed.
   SonarReading fresh_reading{0, 400, 0, true};
-  NavigatorInput fresh = start_with_one_disc(fresh_reading);
+  NavigatorInput fresh = start_with_one_disc(fresh_reading, config);
   const NavigatorOutput out = run_ticks(fresh, 5, true);
   REQUIRE(out.state == NavigatorState::navigating);
   CHECK(out.translation_mm_s <= sonar_bound_mm_s + 1.0);
+}
+
+TEST_CASE("Speed law: towards space nothing has shown free, at most the unseen-space speed",
+          "[core][navigator][speed][unseen]") {
+  // No echo at all: the disc's free distance grows to full speed, but no
+  // cell beyond the body is seen free.
+  for (const double unseen_mm_s : {100.0, 0.0}) {
+    NavigatorConfig config;
+    config.unseen.speed_mm_s = unseen_mm_s;
+    SonarReading reading{0, 5000, 0, true};
+    NavigatorInput in = start_with_one_disc(reading, config);
+    int fastest = 0;
+    for (int tick = 0; tick < 60; ++tick) {
+      const NavigatorOutput out = run_ticks(in, 1, tick == 0);
+      REQUIRE(out.state == NavigatorState::navigating);
+      if (out.translation_mm_s > fastest) fastest = out.translation_mm_s;
+      in.drive.odometry.x_mm += out.translation_mm_s * 0.1;  // the robot drives what it was told
+    }
+    if (unseen_mm_s > 0.0) {
+      CHECK(fastest == static_cast<int>(unseen_mm_s));
+    } else {
+      CHECK(fastest == config.follower.max_speed_mm_s);
+    }
+  }
 }
