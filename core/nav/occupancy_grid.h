@@ -139,7 +139,14 @@ class HimmGrid {
     });
   }
   bool trail(int x, int y) const { return (certainty_[index(x, y)] & kTrailBit) != 0; }
-  bool seen_free(int x, int y) const { return (certainty_[index(x, y)] & (kTrailBit | kSeenFreeBit)) != 0; }
+  // Seen free: the trail, or crossed by a ray that ended in an echo and no
+  // certainty left (a cell once heard needs the rays that lowered it to 0:
+  // the map's axis also crosses a face the beam met at a shallow angle
+  // while the echo came from elsewhere in the beam).
+  bool seen_free(int x, int y) const {
+    const std::uint8_t c = certainty_[index(x, y)];
+    return (c & kTrailBit) != 0 || ((c & kSeenFreeBit) != 0 && (c & kCertaintyMask) == 0);
+  }
 
   // Forgets the cells whose centres lie within the disc: certainty 0, as
   // after a failed search (the navigator's forgetting).

@@ -10,9 +10,11 @@
 // reading proves nothing here: it is also what that wall answers.
 //
 // What counts as seen free (HimmGrid::seen_free): a cell that a ray ending
-// in an echo has crossed since the cell was last raised, or that the robot's
-// disc has covered. Obstacle cells are left to C-space and the guard. Near
-// any other cell the robot drives at most `speed_mm_s`: the speed is limited
+// in an echo has crossed since the cell was last raised, with no certainty
+// left, or that the robot's disc has covered. Near any other cell, an
+// obstacle the map holds included (the guard's map check leaves the cells
+// ahead to the echoes and the path), the robot drives at most
+// `speed_mm_s`: the speed is limited
 // so that latency and braking (as in the proximity guard) end before the
 // disc, grown by margin_mm, comes nearer such a cell than it already is,
 // but never below speed_mm_s. The rule slows the robot, it never stops it:
@@ -51,9 +53,9 @@ class UnseenSpaceLimit {
   static constexpr std::int32_t kFar = 30000;   // offsets saturate here (7.3 m): squares stay in 32 bits
 
   // The highest forward speed (mm/s) for the commanded arc: speed_mm_s
-  // when no cell that is neither an obstacle nor seen free lies where the
-  // grown disc would approach it within the stopping distance. Map: any
-  // type with inside(x, y), occupied(x, y) and seen_free(x, y), x along
+  // when no cell that is not seen free lies where the grown disc would
+  // approach it within the stopping distance. Map: any type with
+  // inside(x, y) and seen_free(x, y), x along
   // columns, square cells of side cell_m. rotation_deg_s is
   // counter-clockwise as the robot sees it (P2OS RVEL), as for the guard.
   template <typename Map>
@@ -84,7 +86,7 @@ class UnseenSpaceLimit {
       const int cx = floor_div(px, cell), cy = floor_div(py, cell);
       for (int y = cy - span; y <= cy + span; ++y) {
         for (int x = cx - span; x <= cx + span; ++x) {
-          if (!map.inside(x, y) || map.occupied(x, y) || map.seen_free(x, y)) continue;
+          if (!map.inside(x, y) || map.seen_free(x, y)) continue;
           const std::int32_t d2 = square_d2(px, py, x, y, cell);
           // Nearer than the reach and nearer than where the robot stands:
           // this motion approaches an unseen cell.

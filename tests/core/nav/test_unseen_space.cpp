@@ -1,7 +1,7 @@
 // The speed near unseen space: the robot may drive towards a cell nothing
 // has shown free only as fast as it could stop before its grown disc comes
-// nearer, and never slower than the configured floor; seen, trail and
-// obstacle cells do not limit it, nor does motion away from an unseen cell.
+// nearer, and never slower than the configured floor; seen and trail cells
+// do not limit it, nor does motion away from an unseen cell.
 #include <cmath>
 #include <random>
 
@@ -21,9 +21,7 @@ constexpr double kDecelMmS2 = 300.0;
 // A 40 x 40 map whose cells are all seen free but those marked unseen.
 struct TestMap {
   bool unseen[40][40] = {};
-  bool obstacle[40][40] = {};
   static bool inside(int x, int y) { return x >= 0 && y >= 0 && x < 40 && y < 40; }
-  bool occupied(int x, int y) const { return obstacle[y][x]; }
   bool seen_free(int x, int y) const { return !unseen[y][x]; }
 };
 
@@ -77,13 +75,6 @@ TEST_CASE("Unseen space: a cell ahead within the stopping distance slows the rob
   UnseenSpaceConfig off;
   off.speed_mm_s = 0.0;
   CHECK(limit(near, pose, 250.0, 0.0, off) == Approx(250.0));
-}
-
-TEST_CASE("Unseen space: obstacle cells are left to C-space and the guard", "[core][unseen]") {
-  TestMap map;
-  map.unseen[20][23] = true;
-  map.obstacle[20][23] = true;
-  CHECK(limit(map, GridPose{2.0, 2.05, 0.0}, 250.0) == Approx(250.0));
 }
 
 TEST_CASE("Unseen space: a cell behind or beside, which the motion does not approach, does not limit",
@@ -164,9 +155,18 @@ TEST_CASE("HIMM: seen free are the cells an echo's ray crossed and the robot's b
   g.update(0.5, 5.5, 0.0, 5.5, 15.0, ignore);  // the hit in cell 6
   CHECK_FALSE(g.seen_free(6, 5));
   CHECK(g.certainty(6, 5) == 3);
+  // An echo from beyond crosses it: seen free only once no certainty is left.
+  for (int k = 0; k < 2; ++k) {
+    g.update(0.5, 5.5, 0.0, 9.5, 15.0, ignore);
+    CHECK_FALSE(g.seen_free(6, 5));
+  }
+  g.update(0.5, 5.5, 0.0, 9.5, 15.0, ignore);
+  CHECK(g.certainty(6, 5) == 0);
+  CHECK(g.seen_free(6, 5));
   for (int k = 0; k < 10; ++k) g.update(0.5, 5.5, 0.0, 5.5, 15.0, ignore);
   CHECK(g.certainty(6, 5) == 15);
   CHECK(g.occupied(6, 5));
+  CHECK_FALSE(g.seen_free(6, 5));
   // The body covers cells whose centres lie inside its disc: free and seen.
   g.mark_body(20.5, 5.5, 2.5, ignore);
   CHECK(g.seen_free(20, 5));
