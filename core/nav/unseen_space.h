@@ -55,9 +55,9 @@ class UnseenSpaceLimit {
   // The highest forward speed (mm/s) for the commanded arc: speed_mm_s
   // when no cell that is not seen free lies where the grown disc would
   // approach it within the stopping distance. Map: any type with
-  // inside(x, y) and seen_free(x, y), x along
-  // columns, square cells of side cell_m. rotation_deg_s is
-  // counter-clockwise as the robot sees it (P2OS RVEL), as for the guard.
+  // inside(x, y) and seen_free(x, y), x along columns, square cells of
+  // side cell_m. rotation_deg_s is counter-clockwise as the robot sees it
+  // (P2OS RVEL), as for the guard.
   template <typename Map>
   static double speed_limit_mm_s(const Map& map, const GridPose& pose, double speed_mm_s, double rotation_deg_s,
                                  double cell_m, double robot_radius_mm, const UnseenSpaceConfig& config,
