@@ -187,7 +187,6 @@ template <int W, int H, typename PlannerT = Planner<W, H>, bool UnseenLimit = tr
 class Navigator {
  public:
   using PlannerType = PlannerT;
-  static constexpr bool kUnseenLimit = UnseenLimit;
   static_assert(PlannerT::kWidth == W && PlannerT::kHeight == H,
                 "the planner's grid is the navigator's map: Navigator<W, H, Planner<W, H, ...>>");
   static constexpr std::size_t kMaxReadingsPerTick = 32;
@@ -473,11 +472,15 @@ class Navigator {
     }
     // The guard and the unseen-space limit may only lower the speed (they never turn).
     double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
+    // The unseen-space limit never goes below its floor: with the guard at
+    // or under it, it cannot lower the speed, so it is not walked.
     if constexpr (UnseenLimit) {
-      const double unseen = UnseenSpaceLimit::speed_limit_mm_s(
-          himm_, pose_, cmd.translation_mm_s, cmd.rotation_deg_s, res, config_.robot_radius_mm, config_.unseen,
-          config_.guard.latency_s, config_.guard.deceleration_mm_s2);
-      if (unseen < allowed) allowed = unseen;
+      if (allowed > config_.unseen.speed_mm_s) {
+        const double unseen = UnseenSpaceLimit::speed_limit_mm_s(
+            himm_, pose_, cmd.translation_mm_s, cmd.rotation_deg_s, res, config_.robot_radius_mm, config_.unseen,
+            config_.guard.latency_s, config_.guard.deceleration_mm_s2);
+        if (unseen < allowed) allowed = unseen;
+      }
     }
     out.translation_mm_s = allowed < cmd.translation_mm_s ? static_cast<std::int16_t>(allowed) : cmd.translation_mm_s;
     held_us_ = (cmd.translation_mm_s > 0 && out.translation_mm_s == 0) ? saturating_add(held_us_, elapsed_us) : 0;

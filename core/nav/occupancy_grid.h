@@ -120,7 +120,7 @@ class HimmGrid {
       last_y = y;
       if (!inside(x, y)) return false;
       if (evidence == Evidence::direct || !occupied(x, y)) lower(x, y, on_change);
-      if (ends_in_echo) certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kSeenFreeBit);
+      if (ends_in_echo) mark_seen(x, y);
     }
     return true;
   }
@@ -160,7 +160,7 @@ class HimmGrid {
   void mark_body(double cx, double cy, double radius_cells, OnChange&& on_change) {
     for_disc(cx, cy, radius_cells, [&](int x, int y) {
       set(x, y, 0, on_change);
-      certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kSeenFreeBit);
+      mark_seen(x, y);
     });
   }
 
@@ -198,6 +198,9 @@ class HimmGrid {
   static constexpr std::uint8_t kSeenFreeBit = 0x40;
   static constexpr std::uint8_t kCertaintyMask = 0x3F;
   std::uint8_t value(std::size_t i) const { return static_cast<std::uint8_t>(certainty_[i] & kCertaintyMask); }
+  void mark_seen(int x, int y) {
+    certainty_[index(x, y)] = static_cast<std::uint8_t>(certainty_[index(x, y)] | kSeenFreeBit);
+  }
 
   // 32.32 fixed point, floored: exact for any coordinate a grid of this
   // size can hold (|v| < 2^31 cells); far outside values saturate, which

@@ -28,6 +28,7 @@
 
 #include "core/math/elementary.h"
 #include "core/nav/arc_walk.h"
+#include "core/nav/braking.h"
 #include "core/nav/grid_pose.h"
 
 namespace safepath {
@@ -275,11 +276,11 @@ class ProximityGuard {
     // v * latency + v^2 / (2 a) <= free travel: the largest such v. The
     // arc beyond what this speed needs cannot lower it, so it is not walked.
     const double a = config_.deceleration_mm_s2, t = config_.latency_s;
-    const double needed_mm = speed_mm_s * t + speed_mm_s * speed_mm_s / (2.0 * a);
+    const double needed_mm = stopping_distance_mm(speed_mm_s, t, a);
     const double free_mm =
         free_travel_m(pose, speed_mm_s, rotation_deg_s, now_us, needed_mm * 1e-3, map, cell_m) * 1000.0;
     if (free_mm >= needed_mm) return speed_mm_s;
-    const double v = a * (std::sqrt(t * t + 2.0 * free_mm / a) - t);
+    const double v = speed_to_stop_within_mm_s(free_mm, t, a);
     return v < speed_mm_s ? v : speed_mm_s;
   }
 

@@ -35,6 +35,7 @@
 
 #include "core/math/elementary.h"
 #include "core/nav/arc_walk.h"
+#include "core/nav/braking.h"
 #include "core/nav/grid_pose.h"
 
 namespace safepath {
@@ -66,14 +67,15 @@ class UnseenSpaceLimit {
     if (!(floor_mm_s > 0.0) || !(speed_mm_s > floor_mm_s) || !(cell_m > 0.0) || !(deceleration_mm_s2 > 0.0))
       return speed_mm_s;
     const double a = deceleration_mm_s2, t = latency_s > 0.0 ? latency_s : 0.0;
-    const double needed_m = (speed_mm_s * t + speed_mm_s * speed_mm_s / (2.0 * a)) * 1e-3;
+    const double needed_m = stopping_distance_mm(speed_mm_s, t, a) * 1e-3;
     const double step_m = config.step_m > 0.005 ? config.step_m : 0.005;
     int steps = static_cast<int>(needed_m / step_m) + 1;
     if (steps > kMaxSteps) steps = kMaxSteps;
     const float reach_m =
         static_cast<float>((robot_radius_mm + (config.margin_mm > 0.0 ? config.margin_mm : 0.0)) * 1e-3);
-    const std::int32_t reach = to_units(reach_m) < kFar ? to_units(reach_m) : kFar;
-    const std::int32_t cell = to_units(static_cast<float>(cell_m)) > 0 ? to_units(static_cast<float>(cell_m)) : 1;
+    const std::int32_t reach_units = to_units(reach_m), cell_units = to_units(static_cast<float>(cell_m));
+    const std::int32_t reach = reach_units < kFar ? reach_units : kFar;
+    const std::int32_t cell = cell_units > 0 ? cell_units : 1;
     const std::int32_t span = reach / cell + 1 < kMaxSpan ? reach / cell + 1 : kMaxSpan;
     const std::int32_t from_x = to_units(static_cast<float>(pose.x_m)), from_y = to_units(static_cast<float>(pose.y_m));
     // The commanded arc, as the proximity guard walks it.
@@ -92,7 +94,7 @@ class UnseenSpaceLimit {
           // this motion approaches an unseen cell.
           if (d2 >= reach * reach || d2 >= square_d2(from_x, from_y, x, y, cell)) continue;
           const double free_mm = (s - 1) * step_m * 1e3;
-          const double v = a * (std::sqrt(t * t + 2.0 * free_mm / a) - t);
+          const double v = speed_to_stop_within_mm_s(free_mm, t, a);
           return v > floor_mm_s ? v : floor_mm_s;
         }
       }
