@@ -36,6 +36,9 @@ class DistanceTransform {
   using Shape = GridShape<W, H>;
   using DistSq = DistSqT;
   static constexpr bool kSaturated = sizeof(DistSq) < sizeof(typename DistanceTransformTraits<W, H>::DistSq);
+  // The largest value stored (int32 arithmetic throughout).
+  static constexpr std::int32_t kTypeMax =
+      sizeof(DistSq) < 4 ? static_cast<std::int32_t>(DistSq(~DistSq{0})) : std::int32_t{0x7FFFFFFF};
   static_assert(static_cast<std::uint64_t>(H + 2) <= static_cast<std::uint64_t>(DistSq(~DistSq{0})),
                 "column distances must fit DistSq");
 
@@ -72,6 +75,12 @@ class DistanceTransform {
       }
     }
     // Phase 2, per row: D(x) = min over x' of (x - x')^2 + g(x')^2.
+    // Saturating on a host, column distances are clamped at reach(): a
+    // cell nearer an obstacle than that has it within reach() columns
+    // whose own distance is below reach() too, and every clamped candidate
+    // is at least reach()^2 >= saturation, so the saturated values are the
+    // same; the lanes then finish every row within reach() steps.
+    [[maybe_unused]] const std::int32_t column_clamp = ForHost && top_ < kTypeMax ? reach_ : kRows;
     for (std::int32_t y = 0; y < kRows; ++y) {
       DistSq* row = dist_sq + static_cast<std::size_t>(y) * kStride;
       std::int64_t column_sum = 0;
@@ -79,7 +88,9 @@ class DistanceTransform {
       // loop still vectorises).
       std::int32_t far_columns = 0;
       for (std::int32_t x = 0; x < kColumns; ++x) {
-        column_distance_[x] = static_cast<std::int32_t>(row[x]);
+        std::int32_t g = static_cast<std::int32_t>(row[x]);
+        if constexpr (ForHost) g = g < column_clamp ? g : column_clamp;
+        column_distance_[x] = g;
         column_sum += column_distance_[x];
         if constexpr (ForHost) far_columns += column_distance_[x] > kLaneReach ? 1 : 0;
       }
@@ -108,8 +119,12 @@ class DistanceTransform {
   // Saturating transforms: squared distances are stored as min(d^2, top),
   // top in [1, the type's maximum] (the default). A change of saturation
   // needs a compute() before the next update_window().
+  // Hosts' 16-bit transforms saturate too when given a saturation below
+  // the type's maximum: the planner's fast layout sets the largest square
+  // its parameters read, and the transform then costs a few whole-row
+  // steps per row (compute).
   void set_saturation(std::uint32_t top) {
-    constexpr std::uint32_t kMax = static_cast<std::uint32_t>(DistSq(~DistSq{0}));
+    constexpr std::uint32_t kMax = static_cast<std::uint32_t>(kTypeMax);
     top_ = static_cast<std::int32_t>(top < 1 ? 1 : (top > kMax ? kMax : top));
     reach_ = reach_for(top_);
   }
@@ -216,7 +231,13 @@ class DistanceTransform {
       top = next_top;
     }
     if (d * d < top) return false;
-    for (std::int32_t x = 0; x < columns; ++x) row[x] = saturate(lane_best_[x]);
+    // The saturation in a local: the stores cannot change it (vectorises).
+    const std::int16_t* __restrict best = lane_best_;
+    const std::int32_t top_value = top_;
+    for (std::int32_t x = 0; x < columns; ++x) {
+      const std::int32_t b = best[x];
+      row[x] = static_cast<DistSq>(b < top_value ? b : top_value);
+    }
     return true;
   }
 
@@ -303,7 +324,7 @@ class DistanceTransform {
   static_assert(2.0 * (W + H + 4.0) * (W + H + 4.0) < 2147483647.0, "grid too large for int32 EDT arithmetic");
 
   DistSq saturate(std::int32_t squared) const {
-    if (kSaturated) return static_cast<DistSq>(squared < top_ ? squared : top_);
+    if (kSaturated || ForHost) return static_cast<DistSq>(squared < top_ ? squared : top_);
     return static_cast<DistSq>(squared);
   }
 
@@ -325,8 +346,8 @@ class DistanceTransform {
     while (reach * reach < top) ++reach;
     return reach;
   }
-  std::int32_t top_ = static_cast<std::int32_t>(DistSq(~DistSq{0}));
-  std::int32_t reach_ = kSaturated ? reach_for(top_) : 0;
+  std::int32_t top_ = kTypeMax;
+  std::int32_t reach_ = kSaturated || (ForHost && sizeof(DistSq) < 4) ? reach_for(top_) : 0;
   std::int32_t column_distance_[Shape::kStride] = {};
   // update_window's per-column scan state and row scratch (byte
   // distances only; one element for the other types).

@@ -175,17 +175,18 @@ class Planner {
     field_.set_params(params_);
     field_stale_ = true;
     if (radius_changed) mark_whole_map_dirty();
-    if constexpr (kByteDistances) {
-      // Saturate just beyond what the parameters read (C-space below r^2,
-      // safety below Dsafe^2, the keep-out zone): a map edit then reaches
-      // only that far.
-      const std::uint32_t top = needed_saturation(params_);
-      if (static_cast<std::int32_t>(top) != edt_.saturation()) {
-        edt_.set_saturation(top);
-        mark_whole_map_dirty();
-      }
-    }
+    apply_saturation();
     return check;
+  }
+  // The fast layout saturates its distances too, just beyond what the
+  // parameters read, so its full transform takes a few whole-row steps
+  // per row (distance_transform.h) and the same decisions. Exact
+  // distances (every clearance true, up to 255.99 cells) are for callers
+  // that read clearances far from walls: a picture of the world's
+  // clearance, say. path_min_clearance() is exact either way.
+  void keep_exact_distances(bool exact) {
+    exact_distances_ = exact;
+    apply_saturation();
   }
   const HnnParams& params() const { return params_; }
   // Largest robot radius the stored distances can tell apart.
@@ -205,13 +206,13 @@ class Planner {
   // radius's square stays exact, and a saturated value still reads as
   // "clear of all three". Clearances are
   // reported up to its square root only.
-  static std::uint32_t needed_saturation(const HnnParams& params) {
+  static std::uint32_t needed_saturation(const HnnParams& params, double cap = 255.0) {
     const double radius_sq = std::ceil(params.robot_radius_cells * params.robot_radius_cells);
     const double dsafe_sq = std::ceil(params.dsafe_cells * params.dsafe_cells);
     const double keepout_sq = std::ceil(params.keepout_radius_cells * params.keepout_radius_cells);
     const double wider = radius_sq > dsafe_sq ? radius_sq : dsafe_sq;
     const double top = wider > keepout_sq ? wider : keepout_sq;
-    return top < 1.0 ? 1u : (top > 255.0 ? 255u : static_cast<std::uint32_t>(top));
+    return top < 1.0 ? 1u : (top > cap ? static_cast<std::uint32_t>(cap) : static_cast<std::uint32_t>(top));
   }
 
   // ---- the map ----------------------------------------------------------
@@ -309,7 +310,15 @@ class Planner {
   const Path& path() const { return path_; }
   Cell path_cell(std::size_t i) const { return Shape::cell(path_[i]); }
   double path_length() const { return octile_length<Shape>(path_); }
-  double path_min_clearance() const { return min_clearance(path_, dist_sq_); }
+  double path_min_clearance() const {
+    if constexpr (!kByteDistances) {
+      // Every cell saturated: the path keeps off walls by more than the
+      // stored distances tell; find how far (a bounded search per cell).
+      if (!path_.empty() && smallest_path_dist_sq() >= static_cast<std::uint32_t>(edt_.saturation()))
+        return std::sqrt(static_cast<double>(exact_path_dist_sq()));
+    }
+    return min_clearance(path_, dist_sq_);
+  }
   const SweepReport& last_sweeps() const { return last_report_; }
   std::uint32_t field_sweeps() const { return field_sweeps_; }
   // Padded cells the last map update recomputed (all of them, or a window).
@@ -504,6 +513,54 @@ class Planner {
     whole_map_dirty_ = true;
   }
 
+  std::uint32_t smallest_path_dist_sq() const {
+    std::uint32_t smallest = ~0u;
+    for (std::size_t i = 0; i < path_.size(); ++i)
+      if (dist_sq_[path_[i]] < smallest) smallest = dist_sq_[path_[i]];
+    return smallest;
+  }
+  bool obstacle_at(std::int32_t x, std::int32_t y) const {
+    if (x < 0 || y < 0 || x >= width_ || y >= height_) return true;  // the wall ring and beyond the active map
+    return (flags_[Shape::index(Cell{x, y})] & cell_flag::kObstacle) != 0;
+  }
+  // The smallest squared distance from a path cell to an obstacle cell,
+  // exact: rings of growing Chebyshev radius k around each cell, until k^2
+  // reaches the best found (or the smallest over the path so far). The
+  // wall ring bounds k by the grid's size.
+  std::uint32_t exact_path_dist_sq() const {
+    std::uint32_t smallest = ~0u;
+    const std::int32_t kMaxRing = (W > H ? W : H) + 1;
+    for (std::size_t i = 0; i < path_.size(); ++i) {
+      const Cell c = Shape::cell(path_[i]);
+      std::uint32_t best = smallest;
+      for (std::int32_t k = 1; k <= kMaxRing && static_cast<std::uint32_t>(k) * static_cast<std::uint32_t>(k) < best;
+           ++k) {
+        for (std::int32_t d = -k; d <= k; ++d) {
+          const std::uint32_t sq = static_cast<std::uint32_t>(k * k + d * d);
+          if (sq >= best) continue;
+          if (obstacle_at(c.x + d, c.y - k) || obstacle_at(c.x + d, c.y + k) || obstacle_at(c.x - k, c.y + d) ||
+              obstacle_at(c.x + k, c.y + d))
+            best = sq;
+        }
+      }
+      if (best < smallest) smallest = best;
+    }
+    return smallest;
+  }
+
+  // Saturate just beyond what the parameters read (C-space below r^2,
+  // safety below Dsafe^2, the keep-out zone): a compact planner's map edit
+  // then reaches only that far, the fast layout's transform stops there.
+  void apply_saturation() {
+    constexpr double kTypeMax = static_cast<double>(DistSq(~DistSq{0}));
+    const std::uint32_t top = (!kByteDistances && exact_distances_) ? static_cast<std::uint32_t>(kTypeMax)
+                                                                    : needed_saturation(params_, kTypeMax);
+    if (static_cast<std::int32_t>(top) != edt_.saturation()) {
+      edt_.set_saturation(top);
+      mark_whole_map_dirty();
+    }
+  }
+
   // The map changed at c: extend the padded coordinates of the changed
   // cells' bounding box.
   void mark_dirty(Cell c) {
@@ -616,6 +673,7 @@ class Planner {
   std::uint32_t field_sweeps_ = 0;
   std::size_t last_map_update_cells_ = 0;
   bool params_valid_ = false;
+  bool exact_distances_ = false;  // the fast layout's distances unsaturated (keep_exact_distances)
   bool map_dirty_ = true;
   bool whole_map_dirty_ = true;
   std::int32_t dirty_x0_ = kNoDirtyLow, dirty_y0_ = kNoDirtyLow;

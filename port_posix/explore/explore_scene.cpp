@@ -50,6 +50,7 @@ SvgScene explore_scene(const GridMap& world, const std::function<bool(Cell)>& kn
 
 std::vector<double> world_clearance(const GridMap& world) {
   return with_planner_for(world.width, world.height, [&](auto& planner) {
+    planner.keep_exact_distances(true);  // clearances far from walls too
     load_obstacles(planner, world);
     planner.commit_map_edits();
     std::vector<double> out(static_cast<std::size_t>(world.width) * world.height);
