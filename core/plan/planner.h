@@ -79,9 +79,11 @@ struct SweepReport {
 
 // How the planner stores its per-cell state.
 //   fast:    float-mantissa potential swept four lanes at a time (SIMD on
-//            hosts), squared distances in 16 bits (exact to 255.99 cells,
-//            saturated beyond): 15 bytes per cell, and the path as steps
-//            (0.63 bytes per cell of its capacity).
+//            hosts), squared distances in 16 bits (saturated, as the
+//            compact layouts', just beyond what the parameters read, so the
+//            full EDT finishes each row in a few steps; exact to 255.99
+//            cells with keep_exact_distances): 15 bytes per cell, and the
+//            path as steps (0.63 bytes per cell of its capacity).
 //   compact: fixed-point potential (hnn_field_fixed.h, integer arithmetic
 //            only, for MCUs without an FPU) and squared distances in a
 //            byte, saturated at the largest square the C-space and the
@@ -96,10 +98,9 @@ enum class PlannerMemory : unsigned char { fast, compact, compact_fpu };
 
 // UnknownCost: whether a compact layout has the unknown-space weights
 // (HnnParams::ku; the fast layout always has them).
-// The fast layout keeps squared distances in 16 bits: exact on grids up to
-// about 360 x 360, and on larger ones saturated at 65535 (clearances up to
-// 255.99 cells, far beyond what the C-space and the weights read), which
-// saves 2 bytes per cell against 32 bits.
+// The fast layout keeps squared distances in 16 bits, 2 bytes per cell
+// less than 32: with keep_exact_distances exact on grids up to about
+// 360 x 360 and saturated at 65535 on larger ones (255.99 cells).
 // The path: as steps (step_path.h: 0.63 bytes per cell of capacity
 // against 2 or 4 for indices) in the fast layout and in compact_fpu (the
 // M4F image: 1.5 KB of RAM less), as indices in compact, whose part (the
@@ -339,8 +340,9 @@ class Planner {
   }
   double clearance(Cell c) const { return std::sqrt(static_cast<double>(dist_sq_[Shape::index(c)])); }
   // The squared distance (cells^2) from this cell's centre to the nearest
-  // obstacle cell's centre, as C-space and the weights read it (compact
-  // layouts: exact below needed_saturation); 0 outside the map.
+  // obstacle cell's centre, as C-space and the weights read it (exact
+  // below needed_saturation, or everywhere with keep_exact_distances); 0
+  // outside the map.
   std::uint32_t clearance_sq(Cell c) const {
     return contains(c) ? static_cast<std::uint32_t>(dist_sq_[Shape::index(c)]) : 0u;
   }
