@@ -62,8 +62,17 @@ class DistanceTransform {
       const std::uint8_t* __restrict row_flags = flags + static_cast<std::size_t>(y) * kStride;
       const DistSq* __restrict up = dist_sq + static_cast<std::size_t>(y - 1) * kStride;
       DistSq* __restrict row = dist_sq + static_cast<std::size_t>(y) * kStride;
-      for (std::int32_t x = 0; x < kColumns; ++x) {
-        row[x] = (row_flags[x] & cell_flag::kObstacle) ? DistSq{0} : static_cast<DistSq>(up[x] + 1u);
+      if constexpr (ForHost) {
+        // Without a branch (a mask that is 0 on obstacles): a random map's
+        // obstacles mispredict, and the masked form vectorises.
+        for (std::int32_t x = 0; x < kColumns; ++x) {
+          const DistSq keep = static_cast<DistSq>(static_cast<unsigned>(row_flags[x] & cell_flag::kObstacle) - 1u);
+          row[x] = static_cast<DistSq>(static_cast<DistSq>(up[x] + 1u) & keep);
+        }
+      } else {
+        for (std::int32_t x = 0; x < kColumns; ++x) {
+          row[x] = (row_flags[x] & cell_flag::kObstacle) ? DistSq{0} : static_cast<DistSq>(up[x] + 1u);
+        }
       }
     }
     for (std::int32_t y = kRows - 2; y >= 0; --y) {

@@ -584,14 +584,30 @@ class Planner {
     constexpr std::size_t kStride = static_cast<std::size_t>(Shape::kStride);
     const std::size_t first_column = static_cast<std::size_t>(x0);
     const std::size_t last_column = static_cast<std::size_t>(x1);
+    // 32-bit bound for the fast layout's masked loop (a square beyond 16
+    // bits grows every cell the 16-bit distances can hold).
+    const std::uint32_t grown_below_32 =
+        grown_below > 0x10000u ? std::uint32_t{0x10000u} : static_cast<std::uint32_t>(grown_below);
     for (std::size_t y = static_cast<std::size_t>(y0); y <= static_cast<std::size_t>(y1); ++y) {
       std::uint8_t* __restrict flags = flags_ + y * kStride;
       const DistSq* __restrict dist_sq = dist_sq_ + y * kStride;
-      for (std::size_t x = first_column; x <= last_column; ++x) {
-        const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[x] & cell_flag::kObstacle);
-        const std::uint8_t proven = static_cast<std::uint8_t>(flags[x] & cell_flag::kProven);
-        const std::uint8_t grown = (!obstacle && !proven && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
-        flags[x] = static_cast<std::uint8_t>(obstacle | proven | grown);
+      if constexpr (Memory == PlannerMemory::fast) {
+        // Without a branch: a random map's obstacles mispredict, and the
+        // masked form vectorises.
+        constexpr std::uint8_t kKept = cell_flag::kObstacle | cell_flag::kProven;
+        for (std::size_t x = first_column; x <= last_column; ++x) {
+          const std::uint8_t kept = static_cast<std::uint8_t>(flags[x] & kKept);
+          const std::uint8_t grows = static_cast<std::uint8_t>(static_cast<std::uint8_t>(kept == 0) &
+                                                               static_cast<std::uint8_t>(dist_sq[x] < grown_below_32));
+          flags[x] = static_cast<std::uint8_t>(kept | (grows * cell_flag::kGrown));
+        }
+      } else {
+        for (std::size_t x = first_column; x <= last_column; ++x) {
+          const std::uint8_t obstacle = static_cast<std::uint8_t>(flags[x] & cell_flag::kObstacle);
+          const std::uint8_t proven = static_cast<std::uint8_t>(flags[x] & cell_flag::kProven);
+          const std::uint8_t grown = (!obstacle && !proven && dist_sq[x] < grown_below) ? cell_flag::kGrown : 0;
+          flags[x] = static_cast<std::uint8_t>(obstacle | proven | grown);
+        }
       }
     }
     // Diagonal legality: the diagonal cell and both cells beside the move
