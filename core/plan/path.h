@@ -46,15 +46,22 @@ double octile_length(const Path& path) {
   return length;
 }
 
-// Smallest obstacle distance (cells) over the path's cells.
+// Smallest stored squared obstacle distance over the path's cells (0 for
+// an empty path).
 template <typename Path, typename DistSq>
-double min_clearance(const Path& path, const DistSq* dist_sq) {
-  if (path.empty()) return 0.0;
+std::uint64_t min_dist_sq(const Path& path, const DistSq* dist_sq) {
+  if (path.empty()) return 0;
   std::uint64_t smallest = dist_sq[path[0]];
   for (std::size_t i = 1; i < path.size(); ++i) {
     if (dist_sq[path[i]] < smallest) smallest = dist_sq[path[i]];
   }
-  return std::sqrt(static_cast<double>(smallest));
+  return smallest;
+}
+
+// Smallest obstacle distance (cells) over the path's cells.
+template <typename Path, typename DistSq>
+double min_clearance(const Path& path, const DistSq* dist_sq) {
+  return std::sqrt(static_cast<double>(min_dist_sq(path, dist_sq)));
 }
 
 }  // namespace safepath

@@ -202,11 +202,11 @@ class Planner {
     const double sq = std::ceil(params.keepout_radius_cells * params.keepout_radius_cells);
     return sq > 65535.0 ? 65535u : static_cast<std::uint32_t>(sq);
   }
-  // Compact planners store min(d^2, this): every squared distance below
-  // ceil(r^2) (C-space), ceil(Dsafe^2) (safety weights) and the keep-out
-  // radius's square stays exact, and a saturated value still reads as
-  // "clear of all three". Clearances are
-  // reported up to its square root only.
+  // Planners store min(d^2, this), capped at their type (the fast layout
+  // not with keep_exact_distances): every squared distance below ceil(r^2)
+  // (C-space), ceil(Dsafe^2) (safety weights) and the keep-out radius's
+  // square stays exact, and a saturated value still reads as "clear of all
+  // three". Compact planners report clearances up to its square root only.
   static std::uint32_t needed_saturation(const HnnParams& params, double cap = 255.0) {
     const double radius_sq = std::ceil(params.robot_radius_cells * params.robot_radius_cells);
     const double dsafe_sq = std::ceil(params.dsafe_cells * params.dsafe_cells);
@@ -315,7 +315,7 @@ class Planner {
     if constexpr (!kByteDistances) {
       // Every cell saturated: the path keeps off walls by more than the
       // stored distances tell; find how far (a bounded search per cell).
-      if (!path_.empty() && smallest_path_dist_sq() >= static_cast<std::uint32_t>(edt_.saturation()))
+      if (!path_.empty() && min_dist_sq(path_, dist_sq_) >= static_cast<std::uint64_t>(edt_.saturation()))
         return std::sqrt(static_cast<double>(exact_path_dist_sq()));
     }
     return min_clearance(path_, dist_sq_);
@@ -515,12 +515,6 @@ class Planner {
     whole_map_dirty_ = true;
   }
 
-  std::uint32_t smallest_path_dist_sq() const {
-    std::uint32_t smallest = ~0u;
-    for (std::size_t i = 0; i < path_.size(); ++i)
-      if (dist_sq_[path_[i]] < smallest) smallest = dist_sq_[path_[i]];
-    return smallest;
-  }
   bool obstacle_at(std::int32_t x, std::int32_t y) const {
     if (x < 0 || y < 0 || x >= width_ || y >= height_) return true;  // the wall ring and beyond the active map
     return (flags_[Shape::index(Cell{x, y})] & cell_flag::kObstacle) != 0;
@@ -554,9 +548,10 @@ class Planner {
   // safety below Dsafe^2, the keep-out zone): a compact planner's map edit
   // then reaches only that far, the fast layout's transform stops there.
   void apply_saturation() {
-    constexpr double kTypeMax = static_cast<double>(DistSq(~DistSq{0}));
-    const std::uint32_t top = (!kByteDistances && exact_distances_) ? static_cast<std::uint32_t>(kTypeMax)
-                                                                    : needed_saturation(params_, kTypeMax);
+    constexpr std::int32_t kTypeMax = decltype(edt_)::kTypeMax;
+    const std::uint32_t top = (!kByteDistances && exact_distances_)
+                                  ? static_cast<std::uint32_t>(kTypeMax)
+                                  : needed_saturation(params_, static_cast<double>(kTypeMax));
     if (static_cast<std::int32_t>(top) != edt_.saturation()) {
       edt_.set_saturation(top);
       mark_whole_map_dirty();
