@@ -28,6 +28,7 @@ add_executable(safepath_tests
   core/nav/test_occupancy_grid.cpp
   core/nav/test_follower.cpp
   core/nav/test_sonar_health.cpp
+  core/nav/test_navigator_dead_disc.cpp
   core/nav/test_navigator_speed.cpp
   core/nav/test_look_ahead.cpp
   core/nav/test_proximity_guard.cpp

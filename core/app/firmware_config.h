@@ -30,12 +30,13 @@ using FirmwarePlannerFor = Planner<kMapCells, kMapCells, kMaxPathCells, kMaxSafe
 // The robot: a Pioneer 2 over P2OS on one serial port (the client is the
 // link, the sonar and the drive). Another robot replaces this type.
 using FirmwareRobot = hal::p2os::P2osClient;
-// The unseen-space speed limit (core/nav/unseen_space.h) is built in
-// everywhere but the Cortex-M0+ (compact): it needs about 2.2 KB of flash
-// there, where 324 B were left (README, "Budgets").
+// The unseen-space speed limit (core/nav/unseen_space.h) and the heading
+// sweep with a front disc dead (NavigatorConfig::dead_front_scan_deg_s) are
+// built in everywhere but the Cortex-M0+ (compact): they need about 2.2 KB
+// and 300 B of flash there, where 124 B are left (README, "Budgets").
 template <PlannerMemory Memory>
-using FirmwareNavigatorFor =
-    Navigator<kMapCells, kMapCells, FirmwarePlannerFor<Memory>, Memory != PlannerMemory::compact>;
+using FirmwareNavigatorFor = Navigator<kMapCells, kMapCells, FirmwarePlannerFor<Memory>,
+                                       Memory != PlannerMemory::compact, Memory != PlannerMemory::compact>;
 template <PlannerMemory Memory>
 using FirmwareLoopFor = app::FirmwareLoop<FirmwareNavigatorFor<Memory>, FirmwareRobot, FirmwareRobot, FirmwareRobot>;
 using FirmwarePlanner = FirmwarePlannerFor<kFirmwareMemory>;

@@ -107,6 +107,16 @@ struct NavigatorConfig {
   // a thin wall met diagonally is invisible to the ring until it is near).
   UnseenSpaceConfig unseen{};
   SonarHealthConfig sonar_health{};
+  // With a front disc (within 35 degrees of forward) marked dead, the
+  // heading sweeps while the robot drives: this rotation is added to the
+  // follower's, its sign flipping every dead_front_scan_half_us (40 deg/s
+  // for 0.5 s: about +-10 degrees, the spacing of the front discs' axes).
+  // The sector only the dead disc covered is blind to the others: a convex
+  // corner answers only near a beam's axis, and in the campaign's suites
+  // with one front disc dead the robot met door jambs it never heard
+  // (README, "The P2OS link", the faults table). 0: no sweep.
+  std::int16_t dead_front_scan_deg_s = 40;
+  std::uint32_t dead_front_scan_half_us = 500000;
   // robot_radius_cells is set from robot_radius_mm. ku = 1: a cell the
   // robot's centre has not been through counts about double, so the way
   // back keeps to the way it came unless a way through space never driven
@@ -181,9 +191,11 @@ struct NavigatorOutput {
 // builds use a compact planner with a short path buffer (the follower only
 // needs the path's first cells, so a path_too_long prefix is followed).
 // UnseenLimit: whether the unseen-space speed limit is built in
-// (NavigatorConfig::unseen); only the Cortex-M0+ image, whose flash it
-// does not fit, goes without (core/app/firmware_config.h).
-template <int W, int H, typename PlannerT = Planner<W, H>, bool UnseenLimit = true>
+// (NavigatorConfig::unseen); DeadFrontSweep: whether the heading sweep with
+// a front disc dead is (NavigatorConfig::dead_front_scan_deg_s). Only the
+// Cortex-M0+ image, whose flash they do not fit, goes without them
+// (core/app/firmware_config.h).
+template <int W, int H, typename PlannerT = Planner<W, H>, bool UnseenLimit = true, bool DeadFrontSweep = true>
 class Navigator {
  public:
   using PlannerType = PlannerT;
@@ -385,6 +397,11 @@ class Navigator {
       mount_sin_[d] = mount_turn.sin;
       cached_heading_deg_[d] = in.mounts[d].heading_deg;
       mount_cached_[d] = true;
+      if constexpr (DeadFrontSweep) {
+        const std::uint32_t bit = std::uint32_t{1} << d;
+        const bool front = in.mounts[d].heading_deg <= 35 && in.mounts[d].heading_deg >= -35;
+        front_disc_mask_ = front ? (front_disc_mask_ | bit) : (front_disc_mask_ & ~bit);
+      }
     }
   }
 
@@ -463,12 +480,23 @@ class Navigator {
     const double res = config_.resolution_m;
     const double sonar_free_mm = free_ahead_mm();
     const double trail_free_mm = trail_ahead_mm(path.size());
-    const FollowerCommand cmd =
+    FollowerCommand cmd =
         follow(pose_, (target.x + 0.5) * res, (target.y + 0.5) * res, (goal.x + 0.5) * res, (goal.y + 0.5) * res,
                trail_free_mm > sonar_free_mm ? trail_free_mm : sonar_free_mm, config_.follower);
     if (cmd.arrived) {
       state_ = NavigatorState::arrived;
       return;
+    }
+    // A dead front disc leaves a sector no live axis covers; a door jamb
+    // there answers no other disc, so the robot sweeps its heading while
+    // driving to bring their axes across it (NavigatorConfig::dead_front_scan_deg_s).
+    if constexpr (DeadFrontSweep) {
+      if (config_.dead_front_scan_deg_s != 0 && config_.dead_front_scan_half_us != 0 && cmd.translation_mm_s > 0 &&
+          (sonar_health_.dead_mask() & front_disc_mask_) != 0) {
+        const bool scan_left = (now_us_ / config_.dead_front_scan_half_us) % 2 == 0;
+        const int scan = scan_left ? config_.dead_front_scan_deg_s : -config_.dead_front_scan_deg_s;
+        cmd.rotation_deg_s = static_cast<std::int16_t>(cmd.rotation_deg_s + scan);
+      }
     }
     // The guard and the unseen-space limit may only lower the speed (they never turn).
     double allowed = guard_.speed_limit_mm_s(pose_, cmd.translation_mm_s, cmd.rotation_deg_s, now_us_, &himm_, res);
@@ -578,6 +606,7 @@ class Navigator {
   double mount_cos_[kMaxDiscs] = {};
   double mount_sin_[kMaxDiscs] = {};
   std::int16_t cached_heading_deg_[kMaxDiscs] = {};
+  std::uint32_t front_disc_mask_ = 0;  // discs facing within 35 degrees of forward
   bool mount_cached_[kMaxDiscs] = {};
   double flank_cos_[2] = {1.0, 1.0};  // the beam's half and full flank angle
   double flank_sin_[2] = {0.0, 0.0};

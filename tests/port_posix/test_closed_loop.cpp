@@ -168,20 +168,29 @@ TEST_CASE(
   }
 }
 
+// Disc 3 (10 degrees left of forward) dead: the sector only it covered is
+// blind to the other discs, and on this route the robot passes a door
+// jamb there (1.7, 4.4). Without the heading sweep (NavigatorConfig::
+// dead_front_scan_deg_s) seeds 3, 6 and 7 of 8 stuck at 0 mm met it, at
+// 100 to 230 mm/s; so three seeds and both faults.
 TEST_CASE("A front sonar stuck at 0 mm is marked dead and the robot still reaches its goal", "[posix][closed_loop]") {
   const MapLoadResult office = load_map_file(SAFEPATH_WORLDS_DIR "/office.map", MapLoadOptions{});
   REQUIRE(office.ok);
   for (const double stuck_mm : {0.0, 640.0}) {
-    INFO("disc 3 stuck at " << stuck_mm << " mm");
-    ExperimentOptions options;
-    options.legs = 1;
-    options.leg_time_limit_s = 300.0;
-    options.stuck_disc = 3;
-    options.stuck_range_mm = stuck_mm;
-    const ExperimentReport r = run_experiment(office.map, {5, 5}, {88, 78}, options);
-    CHECK(r.status == "reached");
-    CHECK(r.collisions == 0);
-    CHECK(r.dead_discs == (1u << 3));
+    for (const std::uint32_t seed : {1u, 2u, 3u}) {
+      INFO("disc 3 stuck at " << stuck_mm << " mm, seed " << seed);
+      ExperimentOptions options;
+      options.legs = 1;
+      options.leg_time_limit_s = 600.0;
+      options.stuck_disc = 3;
+      options.stuck_range_mm = stuck_mm;
+      options.sim_seed = seed;
+      const ExperimentReport r = run_experiment(office.map, {5, 5}, {88, 78}, options);
+      CHECK(r.status == "reached");
+      CHECK(r.collisions == 0);
+      CHECK(r.min_clearance_m > 0.0);
+      CHECK(r.dead_discs == (1u << 3));
+    }
   }
 }
 
