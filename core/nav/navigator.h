@@ -495,7 +495,11 @@ class Navigator {
           (sonar_health_.dead_mask() & front_disc_mask_) != 0) {
         const bool scan_left = (now_us_ / config_.dead_front_scan_half_us) % 2 == 0;
         const int scan = scan_left ? config_.dead_front_scan_deg_s : -config_.dead_front_scan_deg_s;
-        cmd.rotation_deg_s = static_cast<std::int16_t>(cmd.rotation_deg_s + scan);
+        // Within the follower's turn-rate limit, as every command.
+        const int limit = static_cast<int>(config_.follower.max_turn_deg_s);
+        int rotation = cmd.rotation_deg_s + scan;
+        rotation = rotation > limit ? limit : (rotation < -limit ? -limit : rotation);
+        cmd.rotation_deg_s = static_cast<std::int16_t>(rotation);
       }
     }
     // The guard and the unseen-space limit may only lower the speed (they never turn).

@@ -49,6 +49,8 @@ TEST_CASE("Navigator: with a front disc dead the heading sweeps both ways while 
   REQUIRE(rotations.size() >= 20);
   int left = 0, right = 0;
   for (const int r : rotations) {
+    CHECK(r <= config.follower.max_turn_deg_s);  // the sweep keeps to the turn-rate limit
+    CHECK(r >= -config.follower.max_turn_deg_s);
     if (r >= 30) ++left;
     if (r <= -30) ++right;
   }
