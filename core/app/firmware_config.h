@@ -33,7 +33,7 @@ using FirmwareRobot = hal::p2os::P2osClient;
 // The unseen-space speed limit (core/nav/unseen_space.h) and the heading
 // sweep with a front disc dead (NavigatorConfig::dead_front_scan_deg_s) are
 // built in everywhere but the Cortex-M0+ (compact): they need about 2.2 KB
-// and 300 B of flash there, where 124 B are left (README, "Budgets").
+// and 300 B of flash there, where 76 B are left (README, "Budgets").
 template <PlannerMemory Memory>
 using FirmwareNavigatorFor = Navigator<kMapCells, kMapCells, FirmwarePlannerFor<Memory>,
                                        Memory != PlannerMemory::compact, Memory != PlannerMemory::compact>;

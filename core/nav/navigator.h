@@ -289,11 +289,13 @@ class Navigator {
   const PlannerT& planner() const { return planner_; }
   const HimmGrid<W, H>& himm() const { return himm_; }
   const SonarHealth<kMaxDiscs>& sonar_health() const { return sonar_health_; }
+  // A front disc: one the speed law reads, and whose death starts the sweep.
+  static bool faces_forward(const SonarMount& m) { return m.heading_deg <= 35 && m.heading_deg >= -35; }
   // Smallest recent range of the live discs facing within 35 degrees of forward.
   double free_ahead_mm() const {
     double free_mm = 5000.0;
     for (std::size_t d = 0; d < mount_count_ && d < kMaxDiscs; ++d) {
-      if (mounts_[d].heading_deg > 35 || mounts_[d].heading_deg < -35) continue;
+      if (!faces_forward(mounts_[d])) continue;
       if (last_range_mm_[d] < free_mm) free_mm = last_range_mm_[d];
     }
     return free_mm;
@@ -399,8 +401,7 @@ class Navigator {
       mount_cached_[d] = true;
       if constexpr (DeadFrontSweep) {
         const std::uint32_t bit = std::uint32_t{1} << d;
-        const bool front = in.mounts[d].heading_deg <= 35 && in.mounts[d].heading_deg >= -35;
-        front_disc_mask_ = front ? (front_disc_mask_ | bit) : (front_disc_mask_ & ~bit);
+        front_disc_mask_ = faces_forward(in.mounts[d]) ? (front_disc_mask_ | bit) : (front_disc_mask_ & ~bit);
       }
     }
   }
